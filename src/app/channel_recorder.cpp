@@ -3,7 +3,6 @@
 #include <filesystem>
 
 #include "vibwalk/runner/output_files.hpp"
-#include "vibwalk/runner/run_channels.hpp"
 
 namespace vibwalk::app {
 
@@ -12,8 +11,8 @@ ChannelRecorder::~ChannelRecorder() {
   stop(nullptr);
 }
 
-bool ChannelRecorder::start(const Model& model, const std::string& dir, long every,
-                            std::string* error) {
+bool ChannelRecorder::start(const std::vector<Channel>& channels, const std::string& dir,
+                            long every, std::string* error) {
   stop(nullptr);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -21,12 +20,9 @@ bool ChannelRecorder::start(const Model& model, const std::string& dir, long eve
     if (error) *error = dir + ": error: cannot create the folder: " + ec.message();
     return false;
   }
-  channels_ = std::make_unique<runner::RunChannels>(model);
   auto files = std::make_unique<runner::OutputFiles>();
-  if (!files->open(dir, channels_->all(), error)) {
-    channels_.reset();
-    return false;
-  }
+  if (!files->open(dir, channels, error)) return false;
+  channels_ = channels;
   files_ = std::move(files);
   dir_ = dir;
   every_ = every > 0 ? every : 1;
@@ -34,11 +30,8 @@ bool ChannelRecorder::start(const Model& model, const std::string& dir, long eve
   return true;
 }
 
-void ChannelRecorder::sample(long step, const BodyState& state,
-                             const std::vector<MuscleRecord>& muscles) {
-  if (!files_ || step % every_ != 0) return;
-  channels_->fill(state, muscles, row_);
-  if (!files_->write_row(row_)) write_failed_ = true;
+void ChannelRecorder::write(const std::vector<double>& row) {
+  if (files_ && !files_->write_row(row)) write_failed_ = true;
 }
 
 bool ChannelRecorder::stop(std::string* error) {
@@ -57,8 +50,7 @@ long ChannelRecorder::rows() const {
 
 std::vector<std::string> ChannelRecorder::channel_names() const {
   std::vector<std::string> out;
-  if (channels_)
-    for (const auto& c : channels_->all()) out.push_back(c.name);
+  for (const auto& c : channels_) out.push_back(c.name);
   return out;
 }
 

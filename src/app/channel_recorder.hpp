@@ -1,20 +1,18 @@
-// "Record": writes the channels while the window runs, through the headless runner's
-// channel list (runner::RunChannels: time, <MUSCLE>.excitation ... .f_be, then the body
-// state's channels of sim/channels.hpp) and its streamed files (runner::OutputFiles:
-// DIR/channels.csv and DIR/channels.sto, written as .part and renamed at stop()).
+// "Record": writes the run's recorded channels while the window runs (the run's selection
+// of RecordChannels: time, <MUSCLE>.excitation ... .f_be, then the body state's channels)
+// through the headless runner's streamed files (runner::OutputFiles: DIR/channels.csv and
+// DIR/channels.sto, written as .part and renamed at stop()), so that the window and
+// vibwalk-run write the same bytes for the same run.
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "vibwalk/model/model.hpp"
-#include "vibwalk/physics/body_state.hpp"
-#include "vibwalk/sim/muscle_set.hpp"
+#include "vibwalk/sim/channels.hpp"
 
 namespace vibwalk::runner {
 class OutputFiles;
-class RunChannels;
 }  // namespace vibwalk::runner
 
 namespace vibwalk::app {
@@ -24,10 +22,14 @@ class ChannelRecorder {
   ChannelRecorder();
   ~ChannelRecorder();
 
-  /// Starts writing into `dir` (created if needed), one row every `every` substeps.
-  bool start(const Model& model, const std::string& dir, long every, std::string* error);
-  /// Writes a row if `step` is a multiple of the sampling interval.
-  void sample(long step, const BodyState& state, const std::vector<MuscleRecord>& muscles);
+  /// Starts writing `channels` into `dir` (created if needed), one row every `every`
+  /// substeps.
+  bool start(const std::vector<Channel>& channels, const std::string& dir, long every,
+             std::string* error);
+  /// True when a row is due at substep `step` (recording and a multiple of the interval).
+  bool due(long step) const { return files_ && step % every_ == 0; }
+  /// Writes one row (values in channel order, time first).
+  void write(const std::vector<double>& row);
   /// Closes and renames the files. Nothing happens when not recording.
   bool stop(std::string* error);
 
@@ -38,11 +40,10 @@ class ChannelRecorder {
   std::vector<std::string> channel_names() const;
 
  private:
-  std::unique_ptr<runner::RunChannels> channels_;
+  std::vector<Channel> channels_;
   std::unique_ptr<runner::OutputFiles> files_;
   std::string dir_;
   long every_ = 1;
-  std::vector<double> row_;
   bool write_failed_ = false;
 };
 

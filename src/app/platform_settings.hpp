@@ -1,10 +1,7 @@
-// The "Platform" panel's state and the PlatformMotion it describes.
+// The "Platform" panel's state; the session turns it into platform.* keys (overrides).
 #pragma once
 
-#include <optional>
 #include <string>
-
-#include "vibwalk/sim/platform_motion.hpp"
 
 namespace vibwalk::app {
 
@@ -25,11 +22,5 @@ struct PlatformSettings {
   bool operator==(const PlatformSettings& o) const;
   bool operator!=(const PlatformSettings& o) const { return !(*this == o); }
 };
-
-/// The motion for `s` (still when off). A CSV that cannot be read gives nothing and
-/// `error` ("path:line: error: ...").
-/// `scenario` is the opened scenario's motion (for Waveform::scenario; nullptr: none).
-std::optional<PlatformMotion> platform_motion(const PlatformSettings& s, std::string* error,
-                                              const PlatformMotion* scenario = nullptr);
 
 }  // namespace vibwalk::app

@@ -4,39 +4,17 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <map>
-#include <sstream>
 
 #include "vibwalk/model/diagnostics.hpp"
-#include "vibwalk/model/loader.hpp"
+#include "vibwalk/model/number_format.hpp"
 #include "vibwalk/render/scene_builder.hpp"
-#include "vibwalk/runner/parameters.hpp"
-#include "vibwalk/runner/scenario.hpp"
+#include "vibwalk/setup/file_kind.hpp"
 
 namespace vibwalk::app {
 
 namespace {
 
-/// True if the file's root element is <vibwalk_scenario>.
-bool looks_like_scenario(const std::string& path) {
-  std::ifstream in(path);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  // The root element's name: skip the declaration, comments (which may hold '<') and
-  // other <! ... > or <? ... ?> parts before it.
-  size_t at = 0;
-  while ((at = text.find('<', at)) != std::string::npos) {
-    if (text.compare(at, 4, "<!--") == 0) {
-      at = text.find("-->", at + 4);
-      if (at == std::string::npos) return false;
-      continue;
-    }
-    const char c = at + 1 < text.size() ? text[at + 1] : 0;
-    if (c != '?' && c != '!') return text.compare(at + 1, 16, "vibwalk_scenario") == 0;
-    ++at;
-  }
-  return false;
-}
+using setup::Override;
 
 std::string fmt(double v, const char* f) {
   char buf[64];
@@ -49,6 +27,26 @@ std::string messages(const Diagnostics& diag) {
   std::string s = diag.format();
   while (!s.empty() && s.back() == '\n') s.pop_back();
   return s;
+}
+
+/// Adds or replaces the override of `key` (one per key, in the order first set).
+void put(std::vector<Override>& list, const std::string& key, const std::string& value) {
+  for (Override& o : list)
+    if (o.key == key) {
+      o.value = value;
+      return;
+    }
+  list.push_back({key, value, "window"});
+}
+
+void drop(std::vector<Override>& list, const std::string& prefix) {
+  list.erase(std::remove_if(list.begin(), list.end(),
+                            [&](const Override& o) { return o.key.rfind(prefix, 0) == 0; }),
+             list.end());
+}
+
+std::string number(double v) {
+  return format_double(v);  // the shortest text that reads back as the same double
 }
 
 }  // namespace
@@ -65,7 +63,7 @@ bool Session::open(const std::string& path) {
     if (std::find(w.begin(), w.end(), path) == w.end()) w.push_back(path);
     watch_.watch(w);
     if (has_model())
-      status_ = "could not load " + path + ": keeping " + model_.name;
+      status_ = "could not load " + path + ": keeping " + model().name;
     else
       status_ = "could not load " + path;
     return false;
@@ -90,85 +88,92 @@ bool Session::poll_file_changes() {
   return true;
 }
 
+std::vector<Override> Session::platform_overrides(const PlatformSettings& p) const {
+  std::vector<Override> ov;
+  if (!p.on) {
+    put(ov, "platform.motion", "still");
+    return ov;
+  }
+  if (p.waveform == Waveform::scenario) return ov;  // the scenario's own motion
+  if (p.waveform == Waveform::csv) {
+    put(ov, "platform.file", p.csv_path);
+  } else {
+    put(ov, "platform.motion", "sine");
+    put(ov, "platform.amplitude", number(p.amplitude_mm * 1e-3));
+    put(ov, "platform.frequency", number(p.frequency_hz));
+    put(ov, "platform.phase", number(p.phase_deg));
+  }
+  if (p.roll_amplitude_deg != 0) {
+    put(ov, "platform.roll.amplitude", number(p.roll_amplitude_deg));
+    put(ov, "platform.roll.frequency", number(p.frequency_hz));
+    put(ov, "platform.roll.phase", number(p.roll_phase_deg));
+  }
+  return ov;
+}
+
 bool Session::load(const std::string& path) {
-  Diagnostics diag;
   if (!std::filesystem::exists(path)) {
     errors_ = path + ": error: cannot open the file";
     return false;
   }
-  const bool scenario = looks_like_scenario(path);
-  std::optional<Model> model;
-  std::vector<double> excitation;
-  JointAngles angles;
-  SimSettings settings = settings_;
+  const bool scenario = setup::is_scenario_file(path);
+  std::vector<Override> ov;
   PlatformSettings platform = platform_;
-  std::optional<PlatformMotion> scenario_motion;
-  std::optional<PdPostureParams> scenario_pd;
-  std::optional<ReflexParams> scenario_reflex;
-  bool scenario_pd_simulation = false;
-  std::vector<std::string> watched{path};
   if (!scenario) {
-    model = load_model(path, diag);
-    if (!model) {
-      errors_ = messages(diag);
-      return false;
-    }
-    excitation.assign(model->muscles.size(), 0.0);
-    angles = zero_angles(*model);
+    // A model file alone runs with the window's settings.
+    put(ov, "root", settings_.hold_sacrum ? "held" : "free");
+    if (settings_.posture_pd) put(ov, "controller", "pd_posture");
+    if (settings_.solver) put(ov, "solver", to_string(*settings_.solver));
+    if (has_model() && !is_scenario_ && path == path_)  // a reload keeps the sliders
+      for (const Override& o : overrides_)
+        if (o.key.rfind("excitation.", 0) == 0) put(ov, o.key, o.value);
     if (is_scenario_ || !has_model()) {  // a model file starts with a still platform
       platform.on = false;
       if (platform.waveform == Waveform::scenario) platform.waveform = Waveform::sine;
     }
-  } else {
-    std::optional<runner::Scenario> sc = runner::load_scenario(path, diag);
-    if (!sc) {
-      errors_ = messages(diag);
-      return false;
-    }
-    model = load_model(sc->model_file, diag);
-    if (!model) {
-      errors_ = messages(diag);
-      return false;
-    }
-    watched.push_back(sc->model_file);
-    if (!sc->sets.empty()) {
-      runner::ParameterTable table(*model, *sc);
-      for (const runner::ScenarioSet& s : sc->sets) {
-        const std::string e = table.set(s.key, s.value);
-        if (!e.empty()) diag.error(path, s.line, e);
-      }
-      if (table.model_changed()) {
-        check_model(*model, sc->model_file, diag);
-        resolve_model(*model);
-      }
-    }
-    if (diag.has_errors() || !runner::resolve_against_model(*sc, *model, diag)) {
-      errors_ = messages(diag);
-      return false;
-    }
-    std::string e;
-    scenario_motion = runner::make_platform_motion(sc->platform, &e);
-    if (!scenario_motion) {
-      errors_ = e;
-      return false;
-    }
-    for (const auto& s : sc->muscle_schedules) excitation.push_back(s.at_time(0.0));
-    angles = zero_angles(*model);
-    std::map<std::string, double> deg(sc->initial_deg.begin(), sc->initial_deg.end());
-    set_angles_deg(*model, deg, angles);
-    if (sc->substep) settings.substep = *sc->substep;
-    settings.solver = sc->solver;
-    settings.hold_sacrum = sc->root_held;
-    // The scenario's posture controller (docs/scenario-format.md <controller>).
-    if (sc->controller != "none") settings.posture_pd = true;
-    scenario_pd = runner::controller_pd_params(sc->control, sc->initial_deg);
-    if (sc->controller == "reflex")
-      scenario_reflex = runner::controller_reflex_params(sc->control, *model, sc->initial_deg);
-    scenario_pd_simulation = sc->control.mobility == runner::MobilitySource::simulation;
-    const runner::PlatformSpec& ps = sc->platform;
-    platform = PlatformSettings{};
-    platform.on = ps.kind != runner::PlatformKind::still || !ps.roll.empty();
-    if (ps.kind == runner::PlatformKind::sine && ps.roll.size() <= 1) {
+    for (const Override& o : platform_overrides(platform)) put(ov, o.key, o.value);
+  }
+  Diagnostics diag;
+  auto compiled = setup::compile(setup::SetupRequest{path, ov, {}}, diag);
+  if (!compiled) {
+    errors_ = messages(diag);
+    return false;
+  }
+  errors_ = diag.all().empty() ? std::string() : messages(diag);  // warnings only
+
+  const bool keep_sliders = has_model() && !is_scenario_ && !scenario &&
+                            compiled->model->muscles.size() == model().muscles.size();
+  const std::vector<double> kept = excitations_.values();
+  path_ = path;
+  is_scenario_ = scenario;
+  overrides_ = ov;
+  scenario_controller_ = compiled->scenario.controller;
+  platform_ = platform;
+  start_run(compiled);
+  panels_from_setup(false);
+  if (keep_sliders) excitations_.assign(kept);
+  watch_.watch(scenario ? std::vector<std::string>{path, setup_->model->source_path}
+                        : std::vector<std::string>{path});
+  status_ = path + ": " + model().name + ", " + fmt(model().total_mass(), "%.1f") + " kg, " +
+            fmt(model().subject.height, "%.3f") + " m" + (scenario ? " (scenario)" : "");
+  return true;
+}
+
+void Session::panels_from_setup(bool keep_sliders) {
+  const setup::RunSetup& su = *setup_;
+  const setup::Scenario& sc = su.scenario;
+  settings_.substep = su.substep;
+  settings_.solver = sc.solver;
+  settings_.hold_sacrum = sc.root_held;
+  settings_.posture_pd = sc.controller != "none";
+  if (is_scenario_)
+    settings_.record_rate = 1.0 / (static_cast<double>(su.record_every) * su.substep);
+  applied_settings_ = settings_;
+  if (is_scenario_) {
+    const setup::PlatformSpec& ps = sc.platform;
+    PlatformSettings platform;
+    platform.on = ps.kind != setup::PlatformKind::still || !ps.roll.empty();
+    if (ps.kind == setup::PlatformKind::sine && ps.roll.size() <= 1) {
       platform.waveform = Waveform::sine;
       platform.amplitude_mm = ps.sine.amplitude * 1e3;
       platform.frequency_hz = ps.sine.frequency;
@@ -181,101 +186,86 @@ bool Session::load(const std::string& path) {
     } else if (platform.on) {
       platform.waveform = Waveform::scenario;
     }
+    platform_ = platform;
   }
-  if (diag.all().size())
-    errors_ = messages(diag);  // warnings only
-  else
-    errors_.clear();
-
-  const bool same_model = has_model() && model->muscles.size() == model_.muscles.size();
-  model_ = std::move(*model);
-  path_ = path;
-  is_scenario_ = scenario;
-  initial_angles_ = angles;
-  initial_excitations_ = excitation;
-  scenario_motion_ = scenario_motion;
-  scenario_pd_ = scenario_pd;
-  scenario_reflex_ = scenario_reflex;
-  scenario_pd_simulation_mobility_ = scenario_pd_simulation;
-  settings_ = settings;
-  platform_ = platform;
-  const bool link = excitations_.link();
-  const std::vector<double> keep = excitations_.values();
-  excitations_ = ExcitationPanel(model_);
-  excitations_.set_link(link);
-  // A reloaded model file keeps the sliders; a scenario (or a new model) sets them.
-  excitations_.assign(same_model && !scenario ? keep : excitation);
+  applied_platform_ = platform_;
+  if (!keep_sliders) {
+    const bool link = excitations_.link();
+    excitations_ = ExcitationPanel(*su.model);
+    excitations_.set_link(link);
+    std::vector<double> e;
+    for (const auto& s : su.schedules) e.push_back(s.at_time(0.0));
+    excitations_.assign(e);
+  }
+  applied_excitations_ = excitations_.values();
   if (plot_muscle >= excitations_.size()) plot_muscle = 0;
-  watch_.watch(watched);
-  rebuild();
-  status_ = path + ": " + model_.name + ", " + fmt(model_.total_mass(), "%.1f") + " kg, " +
-            fmt(model_.subject.height, "%.3f") + " m" + (scenario ? " (scenario)" : "");
-  return true;
 }
 
-void Session::rebuild() {
+void Session::start_run(std::shared_ptr<const setup::RunSetup> compiled) {
   recorder_.stop(nullptr);
   drag_.release();
-  std::string e;
-  std::optional<PlatformMotion> motion =
-      platform_motion(platform_, &e, scenario_motion_ ? &*scenario_motion_ : nullptr);
-  if (!motion) {
-    errors_ = e;
-    platform_.on = false;
-    motion = PlatformMotion();
+  // Only a body that cannot be built throws; the old run keeps running then.
+  std::unique_ptr<setup::Run> run;
+  try {
+    run = std::make_unique<setup::Run>(compiled, std::vector<Actuator*>{&drag_});
+  } catch (const setup::BuildError& e) {
+    errors_ = e.what();
+    return;
   }
-  SimulationOptions o;
-  o.substep = settings_.substep > 0 ? settings_.substep : model_.simulation.substep;
-  o.base = settings_.hold_sacrum ? BaseMode::fixed : BaseMode::floating;
-  o.platform = *motion;
-  o.initial_angles = initial_angles_;
-  sim_.reset();
-  sim_ = std::make_unique<Simulation>(model_, o);
-  MuscleSetOptions mo;
-  mo.solver = settings_.solver;
-  mo.initial_activations = excitations_.values();
-  for (double& a : mo.initial_activations) a = std::max(a, model_.constants.a_min);
-  host_.set(std::make_unique<MuscleSet>(model_, mo));
-  sim_->add_actuator(&drag_);
-  posture_.reset();
-  reflex_.reset();
-  if (settings_.posture_pd && scenario_reflex_) {
-    // Before the muscles: the reflexes set their excitations (over the sliders').
-    reflex_ = std::make_unique<ReflexController>(
-        model_, *scenario_reflex_, host_.get(),
-        scenario_pd_simulation_mobility_ ? simulation_mobility(*sim_) : model_mobility(model_));
-    sim_->add_actuator(reflex_.get());
-  }
-  sim_->add_actuator(&host_);
-  if (settings_.posture_pd && !scenario_reflex_) {
-    // A scenario's own gains, law and targets (docs/scenario-format.md <controller>); a
-    // model file gets the defaults.
-    PdPostureParams pp = scenario_pd_ ? *scenario_pd_ : pd_default_params();
-    pp.muscle_tone = -1;  // the sliders drive the muscles
-    posture_ = std::make_unique<PdPostureController>(
-        model_, pp, nullptr,
-        scenario_pd_simulation_mobility_ ? simulation_mobility(*sim_) : model_mobility(model_));
-    sim_->add_actuator(posture_.get());
-  }
-  settings_.substep = sim_->substep();
-  applied_settings_ = settings_;
-  applied_platform_ = platform_;
-  clock_.reset(sim_->substep());
-  clock_.set_max_steps(std::max(1L, std::lround(settings_.max_frame_sim / sim_->substep())));
-  plot_every_ = std::max(1L, std::lround(plots_.interval / sim_->substep()));
-  plots_.resize(static_cast<int>(model_.muscles.size()));
+  run_ = std::move(run);
+  setup_ = std::move(compiled);
+  const double h = run_->simulation().substep();
+  clock_.reset(h);
+  clock_.set_max_steps(std::max(1L, std::lround(settings_.max_frame_sim / h)));
+  plot_every_ = std::max(1L, std::lround(plots_.interval / h));
+  plots_.clear();
+  plots_.resize(static_cast<int>(setup_->model->muscles.size()));
   sample_plots();
 }
 
-bool Session::apply_platform() {
-  if (!has_model() || platform_ == applied_platform_) return true;
-  std::string e;
-  if (!platform_motion(platform_, &e, scenario_motion_ ? &*scenario_motion_ : nullptr)) {
-    errors_ = e;
+bool Session::recompile(const std::vector<Override>& overrides) {
+  Diagnostics diag;
+  auto compiled = setup::compile(setup::SetupRequest{path_, overrides, {}}, diag);
+  if (!compiled) {
+    errors_ = messages(diag);
+    return false;
+  }
+  errors_.clear();
+  overrides_ = overrides;
+  start_run(compiled);
+  return true;
+}
+
+bool Session::set_key(const std::string& key, const std::string& value) {
+  if (!has_model()) return false;
+  std::vector<Override> ov = overrides_;
+  put(ov, key, value);
+  if (!recompile(ov)) return false;
+  panels_from_setup(false);
+  return true;
+}
+
+bool Session::apply_platform(bool restart) {
+  if (!has_model() || (platform_ == applied_platform_ && !restart)) return true;
+  std::vector<Override> ov = overrides_;
+  drop(ov, "platform.");
+  for (const Override& o : platform_overrides(platform_)) put(ov, o.key, o.value);
+  Diagnostics diag;
+  auto compiled = setup::compile(setup::SetupRequest{path_, ov, {}}, diag);
+  if (!compiled) {
+    errors_ = messages(diag);
     platform_ = applied_platform_;
     return false;
   }
-  rebuild();
+  errors_.clear();
+  overrides_ = ov;
+  if (restart || compiled->options.build_platform != setup_->options.build_platform) {
+    start_run(compiled);
+  } else {
+    run_->change_platform(compiled);
+    setup_ = compiled;
+  }
+  applied_platform_ = platform_;
   return true;
 }
 
@@ -283,52 +273,70 @@ void Session::apply_sim_settings() {
   if (!has_model()) return;
   if (settings_.solver != applied_settings_.solver) {
     muscles().set_solver_override(settings_.solver);
+    drop(overrides_, "solver");
+    if (settings_.solver) put(overrides_, "solver", to_string(*settings_.solver));
     applied_settings_.solver = settings_.solver;
   }
   if (settings_.max_frame_sim != applied_settings_.max_frame_sim) {
-    clock_.set_max_steps(std::max(1L, std::lround(settings_.max_frame_sim / sim_->substep())));
+    clock_.set_max_steps(
+        std::max(1L, std::lround(settings_.max_frame_sim / simulation().substep())));
     applied_settings_.max_frame_sim = settings_.max_frame_sim;
   }
-  if (settings_.substep != applied_settings_.substep ||
-      settings_.hold_sacrum != applied_settings_.hold_sacrum ||
-      settings_.posture_pd != applied_settings_.posture_pd)
-    rebuild();
+  applied_settings_.running = settings_.running;
+  applied_settings_.target_rtf = settings_.target_rtf;
+  if (settings_ == applied_settings_) return;
+  std::vector<Override> ov = overrides_;
+  if (settings_.substep != applied_settings_.substep) put(ov, "substep", number(settings_.substep));
+  if (settings_.hold_sacrum != applied_settings_.hold_sacrum)
+    put(ov, "root", settings_.hold_sacrum ? "held" : "free");
+  if (settings_.posture_pd != applied_settings_.posture_pd) {
+    const std::string own = scenario_controller_ != "none" ? scenario_controller_ : "pd_posture";
+    put(ov, "controller", settings_.posture_pd ? own : "none");
+  }
+  if (settings_.record_rate != applied_settings_.record_rate)
+    put(ov, "record.rate", number(settings_.record_rate));
+  const SimSettings wanted = settings_;
+  if (!recompile(ov)) {
+    settings_ = applied_settings_;
+    return;
+  }
+  panels_from_setup(true);
+  settings_.running = wanted.running;
+  settings_.target_rtf = wanted.target_rtf;
+  settings_.max_frame_sim = wanted.max_frame_sim;
+  applied_settings_ = settings_;
 }
 
 void Session::set_muscle_solver(int i, SolverKind s) {
-  if (i < 0 || size_t(i) >= model_.muscles.size()) return;
-  model_.muscles[size_t(i)].solver = s;
-  model_.muscles[size_t(i)].solver_given = true;
-  MuscleSetOptions mo;
-  mo.solver = settings_.solver;
-  for (const MuscleRecord& r : muscles().records())
-    mo.initial_activations.push_back(r.update.activation);
-  if (mo.initial_activations.empty()) mo.initial_activations = excitations_.values();
-  if (reflex_) {
-    rebuild();  // the reflex controller holds the MuscleSet: build both anew
-    return;
-  }
-  host_.set(std::make_unique<MuscleSet>(model_, mo));
+  if (!has_model() || i < 0 || size_t(i) >= model().muscles.size()) return;
+  muscles().set_muscle_solver(i, s);
+  put(overrides_, "muscle." + model().muscles[size_t(i)].name + ".solver", to_string(s));
 }
 
 bool Session::rescale(double height, double mass) {
-  if (!(height > 0.3 && height < 3.0) || !(mass > 5 && mass < 500)) {
-    errors_ = "subject: error: height must be within (0.3, 3) m and mass within (5, 500) kg";
-    return false;
-  }
-  model_.subject.height = height;
-  model_.subject.mass = mass;
-  resolve_model(model_);
-  errors_.clear();
-  rebuild();
-  status_ = path_ + ": " + model_.name + ", " + fmt(model_.total_mass(), "%.1f") + " kg, " +
-            fmt(model_.subject.height, "%.3f") + " m (rescaled)";
+  if (!has_model()) return false;
+  std::vector<Override> ov = overrides_;
+  put(ov, "subject.height", number(height));
+  put(ov, "subject.mass", number(mass));
+  if (!recompile(ov)) return false;
+  status_ = path_ + ": " + model().name + ", " + fmt(model().total_mass(), "%.1f") + " kg, " +
+            fmt(model().subject.height, "%.3f") + " m (rescaled)";
   return true;
+}
+
+void Session::sync_excitations() {
+  const std::vector<double>& v = excitations_.values();
+  for (size_t i = 0; i < v.size() && i < applied_excitations_.size(); ++i) {
+    if (v[i] == applied_excitations_[i]) continue;
+    run_->excitations().set_schedule(int(i), ExcitationSchedule::constant_value(v[i]));
+    put(overrides_, "excitation." + model().muscles[i].name, number(v[i]));
+    applied_excitations_[i] = v[i];
+  }
 }
 
 long Session::advance(double wall_dt) {
   if (!has_model()) return 0;
-  const bool run = settings_.running && !sim_->stopped();
+  const bool run = settings_.running && !simulation().stopped();
   const long n = clock_.advance(wall_dt, run ? settings_.target_rtf : 0.0);
   long done = 0;
   for (long i = 0; i < n; ++i) {
@@ -337,7 +345,7 @@ long Session::advance(double wall_dt) {
   }
   if (wall_dt > 0) {
     rtf_wall_ += wall_dt;
-    rtf_sim_ += done * sim_->substep();
+    rtf_sim_ += double(done) * simulation().substep();
     if (rtf_wall_ >= 0.5) {
       measured_rtf_ = rtf_sim_ / rtf_wall_;
       rtf_wall_ = rtf_sim_ = 0;
@@ -348,29 +356,27 @@ long Session::advance(double wall_dt) {
 
 bool Session::step_once() {
   if (!has_model()) return false;
-  MuscleSet& m = muscles();
-  for (int i = 0; i < excitations_.size() && i < m.size(); ++i)
-    m.set_excitation(i, excitations_.value(i));
-  if (!sim_->step()) return false;
+  sync_excitations();
+  if (!run_->step()) return false;
   after_step();
   return true;
 }
 
 void Session::after_step() {
-  const long s = sim_->steps();
+  const long s = simulation().steps();
   if (s % plot_every_ == 0) sample_plots();
-  recorder_.sample(s, sim_->state(), muscles().records());
+  if (recorder_.due(s)) recorder_.write(run_->current_row());
 }
 
 void Session::sample_plots() {
-  const BodyState& st = sim_->state();
-  const auto& rec = muscles().records();
+  const BodyState& st = simulation().state();
+  const auto& rec = run_->muscles().records();
   for (size_t i = 0; i < plots_.muscles.size(); ++i) {
     auto& t = plots_.muscles[i];
     const bool have = i < rec.size();
-    // The excitation the muscle got (the slider's, or the reflexes' under reflex control).
+    // The excitation the muscle got (the schedule's, a slider's or the reflexes').
     t.excitation.push(float(have ? rec[i].excitation : excitations_.value(int(i))));
-    t.activation.push(float(have ? rec[i].update.activation : model_.constants.a_min));
+    t.activation.push(float(have ? rec[i].update.activation : model().constants.a_min));
     t.force.push(float(have ? rec[i].update.f_se : 0.0));
     t.l_ce.push(float(have ? rec[i].update.l_ce : 0.0));
   }
@@ -382,22 +388,19 @@ void Session::sample_plots() {
 
 void Session::reset() {
   if (!has_model()) return;
-  recorder_.stop(nullptr);
-  sim_->reset();
-  clock_.reset();
-  plots_.clear();
-  sample_plots();
+  recompile(overrides_);  // the slider, solver and platform edits kept
 }
 
 bool Session::start_recording(const std::string& dir) {
   if (!has_model()) return false;
-  const long every = std::max(1L, std::lround(1.0 / (settings_.record_rate * sim_->substep())));
+  const double h = simulation().substep();
+  const long every = std::max(1L, std::lround(1.0 / (settings_.record_rate * h)));
   std::string e;
-  if (!recorder_.start(model_, dir, every, &e)) {
+  if (!recorder_.start(run_->channels().selected(), dir, every, &e)) {
     errors_ = e;
     return false;
   }
-  recorder_.sample(0, sim_->state(), muscles().records());  // the current state first
+  recorder_.write(run_->current_row());  // the current state first
   return true;
 }
 
@@ -413,17 +416,17 @@ bool Session::stop_recording() {
 std::vector<SegmentPose> Session::poses() const {
   std::vector<SegmentPose> p;
   if (!has_model()) return p;
-  for (const SegmentState& s : sim_->state().segments) p.push_back(s.pose);
+  for (const SegmentState& s : simulation().state().segments) p.push_back(s.pose);
   return p;
 }
 
 render::Scene Session::scene(bool joint_axes) const {
   if (!has_model()) return {};
-  const BodyState& st = sim_->state();
+  const BodyState& st = simulation().state();
   const std::vector<SegmentPose> p = poses();
   render::SceneState ss;
-  const auto& rec = host_.get()->records();
-  if (rec.size() == model_.muscles.size()) {
+  const auto& rec = run_->muscles().records();
+  if (rec.size() == model().muscles.size()) {
     for (const MuscleRecord& r : rec) {
       ss.muscle_paths_W.push_back(r.path_W);
       ss.activations.push_back(r.update.activation);
@@ -435,7 +438,7 @@ render::Scene Session::scene(bool joint_axes) const {
     if (f.points > 0) ss.grf.push_back({f.cop_W, f.force_W});
   ss.platform_offset_W = Eigen::Vector3d(0, 0, st.platform.z);
   ss.joint_axes = joint_axes;
-  render::Scene scene = render::build_scene(model_, p, ss);
+  render::Scene scene = render::build_scene(model(), p, ss);
   if (drag_.active()) {
     const SegmentPose& sp = p[size_t(drag_.segment())];
     const Eigen::Vector3d a = sp.point_W(drag_.point_body());

@@ -1,7 +1,8 @@
-// The window-independent state of the vibwalk window: the model (and the scenario it came
-// from), the running Simulation with its MuscleSet, the panels' state, the fixed-substep
-// clock, the plots, the recorder, file-change reload and the subject rescale. The ImGui
-// code only reads and writes this; the tests drive it without a window (docs/gui.md).
+// The window-independent state of the vibwalk window: the opened file compiled with the
+// panels' edits as overrides (setup::compile, the same step as vibwalk-run's), the live
+// setup::Run, the panels' state, the fixed-substep clock, the plots, the recorder,
+// file-change reload and the subject rescale. The ImGui code only reads and writes this;
+// the tests drive it without a window (docs/gui.md).
 #pragma once
 
 #include <memory>
@@ -18,6 +19,8 @@
 #include "step_clock.hpp"
 #include "vibwalk/model/model.hpp"
 #include "vibwalk/render/scene.hpp"
+#include "vibwalk/setup/run.hpp"
+#include "vibwalk/setup/run_setup.hpp"
 #include "vibwalk/sim/control/pd_posture.hpp"
 #include "vibwalk/sim/control/reflex.hpp"
 #include "vibwalk/sim/muscle_set.hpp"
@@ -39,23 +42,11 @@ struct SimSettings {
   bool posture_pd = false;
   double max_frame_sim = 0.1;  ///< [s] at most this much simulated time per frame
   double record_rate = 100;    ///< [Hz] rows of the recorded CSV
-};
-
-/// Holds the MuscleSet so that it can be replaced (per-muscle solver change) without
-/// rebuilding the simulation: a new set starts isometric at the current pose.
-class MuscleHost : public Actuator {
- public:
-  void set(std::unique_ptr<MuscleSet> m) { muscles_ = std::move(m); }
-  MuscleSet* get() const { return muscles_.get(); }
-  void apply(double t, double h, const BodyState& state, BodyCommands& commands) override {
-    if (muscles_) muscles_->apply(t, h, state, commands);
+  bool operator==(const SimSettings& o) const {
+    return running == o.running && target_rtf == o.target_rtf && substep == o.substep &&
+           solver == o.solver && hold_sacrum == o.hold_sacrum && posture_pd == o.posture_pd &&
+           max_frame_sim == o.max_frame_sim && record_rate == o.record_rate;
   }
-  void reset() override {
-    if (muscles_) muscles_->reset();
-  }
-
- private:
-  std::unique_ptr<MuscleSet> muscles_;
 };
 
 class Session {
@@ -74,18 +65,26 @@ class Session {
   /// True when a reload was attempted.
   bool poll_file_changes();
 
-  bool has_model() const { return sim_ != nullptr; }
-  const Model& model() const { return model_; }
-  Simulation& simulation() { return *sim_; }
-  const Simulation& simulation() const { return *sim_; }
+  bool has_model() const { return run_ != nullptr; }
+  const Model& model() const { return *setup_->model; }
+  Simulation& simulation() { return run_->simulation(); }
+  const Simulation& simulation() const { return run_->simulation(); }
+  /// The compiled setup of what runs (the file with the panels' overrides).
+  const setup::RunSetup& run_setup() const { return *setup_; }
+  /// The panels' edits so far, as overrides of the opened file (in order).
+  const std::vector<setup::Override>& overrides() const { return overrides_; }
+  /// Sets `key` to `value` as vibwalk-run's --set would and restarts the run from t = 0
+  /// (the same rules and messages as --set; source "window"). False and errors() on a bad
+  /// key or value: what runs is kept.
+  bool set_key(const std::string& key, const std::string& value);
   /// The posture controller (nullptr when off, or when the reflexes are on).
-  const PdPostureController* posture() const { return posture_.get(); }
+  const PdPostureController* posture() const { return run_->pd(); }
   /// The reflex controller (nullptr unless posture control is on and the scenario's
   /// controller is kind reflex).
-  const ReflexController* reflex() const { return reflex_.get(); }
+  const ReflexController* reflex() const { return run_->reflex(); }
   /// True when the opened scenario's controller is kind reflex.
-  bool reflex_scenario() const { return scenario_reflex_.has_value(); }
-  MuscleSet& muscles() { return *host_.get(); }
+  bool reflex_scenario() const { return scenario_controller_ == "reflex"; }
+  MuscleSet& muscles() { return run_->muscles(); }
   const std::string& path() const { return path_; }
   bool is_scenario() const { return is_scenario_; }
   /// Messages of the last failed open/reload/apply ("" after a good one).
@@ -96,19 +95,22 @@ class Session {
   // --- panels ---
   ExcitationPanel& excitations() { return excitations_; }
   const ExcitationPanel& excitations() const { return excitations_; }
-  /// Edit, then apply_platform(): rebuilds the simulation when something changed
-  /// (Simulation has no platform setter). False (and errors()) if the CSV is bad.
+  /// Edit, then apply_platform(): the platform.* keys as overrides; the new motion applies
+  /// from the current time (restart = false) or from t = 0 (restart = true). False (and
+  /// errors()) if the CSV is bad.
   PlatformSettings& platform() { return platform_; }
-  bool apply_platform();
-  /// Edit, then apply_sim_settings(): the solver applies at once; substep and hold sacrum
-  /// rebuild the simulation.
+  bool apply_platform(bool restart = false);
+  /// Edit, then apply_sim_settings(): the solver applies at once; substep, hold sacrum,
+  /// posture control and record rate are the keys substep, root, controller and
+  /// record.rate: the run restarts.
   SimSettings& sim_settings() { return settings_; }
   const SimSettings& sim_settings() const { return settings_; }
   void apply_sim_settings();
-  /// Muscle i's own solver (used when no global solver is set). Replaces the MuscleSet,
-  /// which starts isometric at the current pose with the current activations.
+  /// Muscle i's own solver (used when no global solver is set), from the next substep
+  /// (key muscle.<M>.solver for later restarts).
   void set_muscle_solver(int i, SolverKind s);
-  /// New subject height [m] and mass [kg]: re-resolves the model and rebuilds.
+  /// New subject height [m] and mass [kg]: the keys subject.height and subject.mass, the
+  /// file recompiled (the same checks as the model file's and --set's).
   bool rescale(double height, double mass);
 
   // --- running ---
@@ -117,7 +119,7 @@ class Session {
   long advance(double wall_dt);
   /// Exactly one substep (also while paused).
   bool step_once();
-  /// Back to t = 0 (the simulation's reset; plots cleared).
+  /// Back to t = 0: the run built anew from its setup (plots cleared).
   void reset();
   const StepClock& clock() const { return clock_; }
   /// Simulated time per wall time over the last second or so.
@@ -137,23 +139,27 @@ class Session {
 
  private:
   bool load(const std::string& path);
-  void rebuild();
+  /// Compiles the opened file with `overrides`; on success replaces what runs (a new Run
+  /// from t = 0). On a problem keeps what runs and sets errors().
+  bool recompile(const std::vector<setup::Override>& overrides);
+  void start_run(std::shared_ptr<const setup::RunSetup> setup);
+  /// The panels' platform as platform.* overrides.
+  std::vector<setup::Override> platform_overrides(const PlatformSettings& p) const;
+  /// Moved sliders become excitation.<M> overrides, applied from the next substep.
+  void sync_excitations();
   void after_step();
   void sample_plots();
+  /// The panels show what the setup says (keep_sliders: a reloaded model file keeps them).
+  void panels_from_setup(bool keep_sliders);
 
-  Model model_;
   std::string path_;
   bool is_scenario_ = false;
   std::string errors_, status_;
-  std::vector<double> initial_excitations_;
-  JointAngles initial_angles_;
-  std::optional<PlatformMotion> scenario_motion_;
-  /// The scenario's posture controller gains and targets (unset: pd_default_params()).
-  std::optional<PdPostureParams> scenario_pd_;
-  /// Set when the scenario's controller is kind reflex.
-  std::optional<ReflexParams> scenario_reflex_;
-  bool scenario_pd_simulation_mobility_ = false;
-  bool scenario_platform_ = false;
+  std::string scenario_controller_ = "none";
+  std::vector<setup::Override> overrides_;
+  std::shared_ptr<const setup::RunSetup> setup_;
+  std::unique_ptr<setup::Run> run_;
+  std::vector<double> applied_excitations_;
 
   ExcitationPanel excitations_;
   PlatformSettings platform_, applied_platform_;
@@ -163,10 +169,6 @@ class Session {
   ChannelRecorder recorder_;
   FileWatch watch_;
   DragSpring drag_;
-  MuscleHost host_;
-  std::unique_ptr<PdPostureController> posture_;
-  std::unique_ptr<ReflexController> reflex_;
-  std::unique_ptr<Simulation> sim_;
   long plot_every_ = 5;
   double rtf_wall_ = 0, rtf_sim_ = 0, measured_rtf_ = 0;
 };

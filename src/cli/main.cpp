@@ -8,6 +8,7 @@
 #include "snapshot_model.hpp"
 #include "vibwalk/model/describe.hpp"
 #include "vibwalk/model/loader.hpp"
+#include "vibwalk/setup/key_specs.hpp"
 
 namespace {
 
@@ -15,6 +16,7 @@ constexpr const char* kUsage =
     "usage: vibwalk-run SCENARIO.xml --out DIR [--set KEY=VALUE]... [--snapshot T]...\n"
     "                   [--video FPS] [--stop-after T]\n"
     "       vibwalk-run --list-keys SCENARIO.xml\n"
+    "       vibwalk-run --key-table\n"
     "       vibwalk-run --describe MODEL.xml\n"
     "       vibwalk-run --snapshot-model MODEL.xml --out DIR\n"
     "       vibwalk-run --help\n"
@@ -31,6 +33,8 @@ constexpr const char* kUsage =
     "  --stop-after T        stop as if interrupted at simulated time T [s] (for tests)\n"
     "  --list-keys SCENARIO.xml\n"
     "                        print every --set key with its value and unit\n"
+    "  --key-table           print the key table (unit, range, default, meaning) as the\n"
+    "                        markdown of docs/scenario-format.md\n"
     "  --describe MODEL.xml  print the resolved model as JSON on stdout (exit 0);\n"
     "                        on any error: messages on stderr, nothing on stdout, exit 2\n"
     "  --snapshot-model MODEL.xml --out DIR\n"
@@ -57,6 +61,10 @@ int main(int argc, char** argv) {
   if (argc == 5 && std::strcmp(argv[1], "--snapshot-model") == 0 &&
       std::strcmp(argv[3], "--out") == 0)
     return vibwalk::cli::snapshot_model(argv[2], argv[4]);
+  if (argc == 2 && std::strcmp(argv[1], "--key-table") == 0) {
+    std::cout << vibwalk::setup::key_table_markdown();
+    return 0;
+  }
   if (argc == 3 && std::strcmp(argv[1], "--list-keys") == 0)
     return vibwalk::cli::list_keys(argv[2]);
   if (argc >= 2 && argv[1][0] != '-') return vibwalk::cli::run_command(argc, argv, 1);

@@ -10,8 +10,8 @@
 
 #include "offscreen_frames.hpp"
 #include "vibwalk/model/loader.hpp"
-#include "vibwalk/runner/parameters.hpp"
 #include "vibwalk/runner/run.hpp"
+#include "vibwalk/setup/parameters.hpp"
 #include "xml_reader.hpp"
 
 namespace vibwalk::cli {
@@ -97,7 +97,9 @@ int list_keys(const char* scenario_path) {
   auto run = runner::prepare_run(request, diag);
   std::cerr << diag.format();
   if (!run) return runner::kExitBadInput;
-  runner::ParameterTable table(run->model, run->scenario);
+  Model model = *run->model;  // the table edits what it lists: a private copy
+  setup::Scenario scenario = run->scenario;
+  setup::ParameterTable table(model, scenario);
   for (const auto& p : table.all())
     std::cout << p.key << " = " << p.get() << (p.unit.empty() ? "" : " [" + p.unit + "]") << "\n";
   return 0;

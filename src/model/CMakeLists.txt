@@ -7,6 +7,7 @@ add_library(vibwalk_model STATIC
   model.cpp
   resolve.cpp
   writer.cpp
+  names.cpp
   xml_reader.cpp
 )
 target_include_directories(vibwalk_model PUBLIC "${PROJECT_SOURCE_DIR}/include"

@@ -3,6 +3,7 @@
 #include <set>
 
 #include "vibwalk/model/loader.hpp"
+#include "vibwalk/model/names.hpp"
 #include "xml_reader.hpp"
 
 namespace vibwalk {
@@ -37,18 +38,11 @@ class Checker {
     if (std::isnan(v)) return;  // unreadable: already reported
     if (!(v >= 0 && v <= 1)) err(line, owner + ": " + name + " must be in [0, 1], got " + num(v));
   }
-  std::vector<std::string> segment_names() const {
-    std::vector<std::string> n;
-    for (const auto& s : m_.segments) n.push_back(s.name);
-    return n;
-  }
   int find_segment(int line, const std::string& owner, const std::string& name) {
     const int i = m_.segment_index(name);
     if (i < 0) {
-      std::string msg = owner + ": unknown segment '" + name + "'";
-      const auto near = nearest_name(name, segment_names());
-      if (!near.empty()) msg += " (did you mean '" + near + "'?)";
-      err(line, msg);
+      err(line,
+          owner + ": unknown segment '" + name + "'" + did_you_mean(name, m_.segment_names()));
     }
     return i;
   }
@@ -215,12 +209,9 @@ class Checker {
       for (auto& c : mu.crossed) {
         c.joint_index = m_.joint_index(c.joint);
         if (c.joint_index < 0) {
-          std::string msg = owner + ": unknown joint '" + c.joint + "'";
           std::vector<std::string> names;
           for (const auto& j : m_.joints) names.push_back(j.name);
-          const auto near = nearest_name(c.joint, names);
-          if (!near.empty()) msg += " (did you mean '" + near + "'?)";
-          err(c.line, msg);
+          err(c.line, owner + ": unknown joint '" + c.joint + "'" + did_you_mean(c.joint, names));
           continue;
         }
         c.coord_index = -1;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "vibwalk/model/loader.hpp"
+#include "vibwalk/model/names.hpp"
 #include "xml_reader.hpp"
 
 namespace vibwalk {
@@ -31,14 +32,6 @@ std::optional<Eigen::Vector3d> parse_axis_token(const std::string& t) {
     default:
       return std::nullopt;
   }
-}
-
-std::vector<std::string> split_ws(const std::string& s) {
-  std::istringstream in(s);
-  std::vector<std::string> out;
-  std::string t;
-  while (in >> t) out.push_back(t);
-  return out;
 }
 
 std::string default_kind(const std::string& name) {
@@ -208,7 +201,7 @@ class ModelParser {
       }
       const auto& names = coord_names(j.type);
       const std::string axes_text = r_.text(e, "axes", false).value_or(default_axes(j.type));
-      const auto tokens = split_ws(axes_text);
+      const auto tokens = split_words(axes_text);
       if (tokens.size() != names.size()) {
         r_.error(e, "joint '" + j.name + "': a " + to_string(j.type) + " joint needs " +
                         std::to_string(names.size()) + " axes, got " +
@@ -298,7 +291,7 @@ class ModelParser {
       path_point(v, mu);
     if (in) path_point(in, mu);
     if (const auto ref = r_.text(path, "reference", false)) {
-      for (const auto& tok : split_ws(*ref)) {
+      for (const auto& tok : split_words(*ref)) {
         const auto eq = tok.find('=');
         const auto v =
             eq == std::string::npos ? std::nullopt : xml::parse_number(tok.substr(eq + 1));

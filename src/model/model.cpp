@@ -61,6 +61,12 @@ int index_of(const std::vector<T>& v, const std::string& name) {
 }
 }  // namespace
 
+std::vector<std::string> Model::segment_names() const {
+  std::vector<std::string> n;
+  for (const auto& s : segments) n.push_back(s.name);
+  return n;
+}
+
 int Model::segment_index(const std::string& n) const {
   return index_of(segments, n);
 }

@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "vibwalk/model/names.hpp"
+
 namespace vibwalk::xml {
 
 std::optional<double> parse_number(const std::string& s, bool* non_finite) {
@@ -77,10 +79,8 @@ void Reader::check_attributes(const tinyxml2::XMLElement* e,
     bool ok = false;
     for (const auto& k : known) ok = ok || k == name;
     if (ok) continue;
-    std::string msg = "unknown attribute '" + name + "' of <" + e->Name() + ">";
-    const std::string near = nearest_name(name, known);
-    if (!near.empty()) msg += " (did you mean '" + near + "'?)";
-    warning(e, msg);
+    warning(e,
+            "unknown attribute '" + name + "' of <" + e->Name() + ">" + did_you_mean(name, known));
   }
 }
 

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "format.hpp"
+#include "vibwalk/model/number_format.hpp"
 
 namespace vibwalk::runner {
 

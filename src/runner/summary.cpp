@@ -16,7 +16,7 @@ const char* bullet_version() {
 
 std::string summary_json(const SummaryInput& in) {
   using json = nlohmann::ordered_json;
-  const PreparedRun& run = in.run;
+  const setup::RunSetup& run = in.run;
   const RunResult& r = in.result;
   json j;
   j["complete"] = r.end == RunEnd::finished;
@@ -30,10 +30,10 @@ std::string summary_json(const SummaryInput& in) {
   j["simulated_seconds"] = r.simulated;
   j["wall_seconds"] = r.wall;
   j["real_time_factor"] = r.wall > 0 ? r.simulated / r.wall : 0.0;
-  j["solver"] = to_string(run.scenario.solver.value_or(run.model.simulation.solver));
+  j["solver"] = to_string(run.scenario.solver.value_or(run.model->simulation.solver));
   j["solver_override"] = run.scenario.solver.has_value();
-  j["activation_integrator"] = to_string(run.model.constants.integrator);
-  j["fl_exponent"] = run.model.constants.fl_exponent;
+  j["activation_integrator"] = to_string(run.model->constants.integrator);
+  j["fl_exponent"] = run.model->constants.fl_exponent;
   j["substep"] = run.substep;
   j["record_every_substeps"] = run.record_every;
   j["record_rate"] = 1.0 / (static_cast<double>(run.record_every) * run.substep);
@@ -62,21 +62,21 @@ std::string summary_json(const SummaryInput& in) {
   p["bullet_version"] = bullet_version();
   p["hash_algorithm"] = "FNV-1a 64 of the file bytes";
   json files = json::array();
-  for (const auto& [file, hash] : run.inputs) files.push_back({{"file", file}, {"hash", hash}});
-  p["model"] = {{"file", run.model.source_path},
-                {"hash", run.inputs.size() > 1 ? run.inputs[1].second : ""}};
+  for (const auto& [file, hash] : in.inputs) files.push_back({{"file", file}, {"hash", hash}});
+  p["model"] = {{"file", run.model->source_path},
+                {"hash", in.inputs.size() > 1 ? in.inputs[1].second : ""}};
   p["scenario"] = {{"file", run.scenario.path},
-                   {"hash", !run.inputs.empty() ? run.inputs[0].second : ""}};
+                   {"hash", !in.inputs.empty() ? in.inputs[0].second : ""}};
   p["inputs"] = files;
   json sets = json::array();
   for (const auto& s : run.scenario.sets) sets.push_back(s.key + "=" + s.value);
   p["scenario_set"] = sets;
-  p["set"] = run.sets;
+  p["set"] = run.override_texts();
   p["snapshot_times"] = run.snapshot_times;
   json params;
   for (const auto& [k, v] : run.parameters) params[k] = v;
   p["parameters"] = params;
-  p["resolved_model"] = json::parse(describe_json(run.model), nullptr, false);
+  p["resolved_model"] = json::parse(describe_json(*run.model), nullptr, false);
   j["provenance"] = p;
   return j.dump(2) + "\n";
 }

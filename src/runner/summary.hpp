@@ -12,7 +12,8 @@
 namespace vibwalk::runner {
 
 struct SummaryInput {
-  const PreparedRun& run;
+  const setup::RunSetup& run;
+  const std::vector<std::pair<std::string, std::string>>& inputs;  ///< file, FNV-1a 64 hash
   const RunRequest& request;
   const RunResult& result;
   const std::vector<Channel>& channels;

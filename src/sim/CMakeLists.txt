@@ -7,6 +7,8 @@ add_library(vibwalk_sim STATIC
   channels.cpp
   generalized_forces.cpp
   muscle_set.cpp
+  excitation.cpp
+  record_channels.cpp
 )
 target_include_directories(vibwalk_sim PUBLIC "${PROJECT_SOURCE_DIR}/include")
 target_link_libraries(vibwalk_sim PUBLIC vibwalk_physics vibwalk_muscle vibwalk_model PRIVATE vibwalk_warnings)

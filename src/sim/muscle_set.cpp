@@ -8,10 +8,13 @@
 namespace vibwalk {
 
 MuscleSet::MuscleSet(const Model& model, MuscleSetOptions options)
-    : model_(model), options_(std::move(options)) {
-  units_.reserve(model_.muscles.size());
-  for (const auto& m : model_.muscles) {
-    units_.emplace_back(muscle::muscle_params(m), model_.constants);
+    : MuscleSet(std::make_shared<const Model>(model), std::move(options)) {}
+
+MuscleSet::MuscleSet(std::shared_ptr<const Model> model, MuscleSetOptions options)
+    : model_(std::move(model)), options_(std::move(options)) {
+  units_.reserve(model_->muscles.size());
+  for (const auto& m : model_->muscles) {
+    units_.emplace_back(muscle::muscle_params(m), model_->constants);
     if (options_.solver) units_.back().set_solver_override(options_.solver);
   }
   excitation_.assign(units_.size(), 0.0);
@@ -25,7 +28,7 @@ void MuscleSet::set_excitation(int i, double e) {
 }
 
 bool MuscleSet::set_excitation(const std::string& name, double e) {
-  const int i = model_.muscle_index(name);
+  const int i = model_->muscle_index(name);
   if (i < 0) return false;
   set_excitation(i, e);
   return true;
@@ -36,9 +39,13 @@ void MuscleSet::set_solver_override(std::optional<SolverKind> s) {
   for (auto& u : units_) u.set_solver_override(s);
 }
 
+void MuscleSet::set_muscle_solver(int i, SolverKind s) {
+  units_[static_cast<size_t>(i)].set_own_solver(s);
+}
+
 MuscleSet::PathSample MuscleSet::path_sample(int i, const BodyState& state,
                                              std::vector<Eigen::Vector3d>* p_W) {
-  const Muscle& m = model_.muscles[static_cast<size_t>(i)];
+  const Muscle& m = model_->muscles[static_cast<size_t>(i)];
   PathSample out;
   if (m.path_kind == PathKind::points) {
     p_W_.resize(m.points.size());
@@ -71,7 +78,7 @@ MuscleSet::PathSample MuscleSet::path_sample(int i, const BodyState& state,
 }
 
 void MuscleSet::initialise(const BodyState& state) {
-  const double a_min = model_.constants.a_min;
+  const double a_min = model_->constants.a_min;
   for (int i = 0; i < size(); ++i) {
     double a = options_.initial_activation;
     if (static_cast<size_t>(i) < options_.initial_activations.size())
@@ -103,7 +110,7 @@ void MuscleSet::initialise(const BodyState& state) {
 void MuscleSet::apply(double /*t*/, double h, const BodyState& state, BodyCommands& commands) {
   if (!initialised_) initialise(state);
   for (int i = 0; i < size(); ++i) {
-    const Muscle& m = model_.muscles[static_cast<size_t>(i)];
+    const Muscle& m = model_->muscles[static_cast<size_t>(i)];
     MuscleRecord& rec = records_[static_cast<size_t>(i)];
     const PathSample l = path_sample(i, state, &rec.path_W);
     rec.excitation = excitation_[static_cast<size_t>(i)];

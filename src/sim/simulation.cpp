@@ -26,9 +26,12 @@ PhysicsOptions physics_options(const Model& model, const SimulationOptions& o) {
 }  // namespace
 
 Simulation::Simulation(const Model& model, SimulationOptions options)
-    : model_(model), options_(std::move(options)), subtrees_(model_) {
-  h_ = options_.substep > 0 ? options_.substep : model_.simulation.substep;
-  physics_ = std::make_unique<PhysicsWorld>(model_, physics_options(model_, options_));
+    : Simulation(std::make_shared<const Model>(model), std::move(options)) {}
+
+Simulation::Simulation(std::shared_ptr<const Model> model, SimulationOptions options)
+    : model_(std::move(model)), options_(std::move(options)), subtrees_(*model_) {
+  h_ = options_.substep > 0 ? options_.substep : model_->simulation.substep;
+  physics_ = std::make_unique<PhysicsWorld>(*model_, physics_options(*model_, options_));
   place_initial();
 }
 
@@ -40,17 +43,17 @@ void Simulation::add_actuator(Actuator* actuator) {
 
 void Simulation::place_initial() {
   JointAngles q = options_.initial_angles;
-  if (q.empty()) q = zero_angles(model_);
-  const std::vector<SegmentPose> pose = standing_pose(model_, q);
+  if (q.empty()) q = zero_angles(*model_);
+  const std::vector<SegmentPose> pose = standing_pose(*model_, q);
   physics_->set_pose(pose, q);
   const PlatformState p0 = options_.platform.at(0.0);
   physics_->teleport_platform({p0.z, p0.roll});
-  state_ = BodyState::zeros(model_);
+  state_ = BodyState::zeros(*model_);
   physics_->read_state(h_, state_);
   state_.time = 0;
   state_.platform = p0;
   next_ = state_;
-  commands_.reset(model_);
+  commands_.reset(*model_);
   steps_ = 0;
   stop_message_.clear();
 }
@@ -68,13 +71,13 @@ bool Simulation::step() {
   const PlatformState p1 = options_.platform.at(t1);
   physics_->set_platform({p1.z, p1.roll});
   // 2.-3. actuators (controllers, muscles)
-  commands_.reset(model_);
+  commands_.reset(*model_);
   for (Actuator* a : actuators_) a->apply(t, h_, state_, commands_);
   const std::vector<std::vector<double>> actuator_torques =
-      generalized_forces(model_, subtrees_, state_, commands_);
+      generalized_forces(*model_, subtrees_, state_, commands_);
   // 4. passive joint moments
   physics_->coordinate_mobility(state_, mobility_);
-  const std::vector<std::vector<double>> passive = passive_moments(model_, state_, h_, mobility_);
+  const std::vector<std::vector<double>> passive = passive_moments(*model_, state_, h_, mobility_);
   for (size_t j = 0; j < passive.size(); ++j)
     for (size_t i = 0; i < passive[j].size(); ++i) commands_.joint_torques[j][i] += passive[j][i];
   // 5. one Bullet step
@@ -93,7 +96,7 @@ bool Simulation::step() {
       next_.joints[j][i].torque_passive = passive[j][i];
       next_.joints[j][i].torque_actuator = actuator_torques[j][i];
     }
-  const std::string problem = check_state(model_, next_, options_.guard);
+  const std::string problem = check_state(*model_, next_, options_.guard);
   if (!problem.empty()) {
     std::ostringstream msg;
     msg << "t = " << t1 << " s: " << problem;

@@ -4,16 +4,21 @@ if(NOT TARGET vibwalk_app_core)
 endif()
 
 vibwalk_add_test(app_core_tests
-  app_core_test.cpp
-  excitation_panel_test.cpp
-  step_clock_test.cpp
-  picking_test.cpp
-  session_test.cpp
+  test_app_core.cpp
+  test_excitation_panel.cpp
+  test_step_clock.cpp
+  test_picking.cpp
+  test_session.cpp
+  test_session_keys.cpp
 )
 target_link_libraries(app_core_tests PRIVATE vibwalk_app_core)
 
+# Every shipped scenario through the runner and through the session: the same bytes.
+vibwalk_add_test(app_runner_match_tests test_session_matches_runner.cpp)
+target_link_libraries(app_runner_match_tests PRIVATE vibwalk_app_core vibwalk_runner)
+
 # Panels and mouse on a bare ImGui context (no window, no GL).
-vibwalk_add_test(app_ui_tests mouse_test.cpp)
+vibwalk_add_test(app_ui_tests test_mouse.cpp)
 target_link_libraries(app_ui_tests PRIVATE vibwalk_app_ui)
 
 # The window under Xvfb: 30 frames, a screenshot, then a checker that finds the body and

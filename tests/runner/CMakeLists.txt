@@ -1,9 +1,4 @@
-vibwalk_add_test(runner_tests
-  test_scenario.cpp
-  test_parameters.cpp
-  test_run.cpp
-  test_controller_spec.cpp
-)
+vibwalk_add_test(runner_tests test_run.cpp)
 target_link_libraries(runner_tests PRIVATE vibwalk_runner nlohmann_json::nlohmann_json)
 
 vibwalk_add_test(runner_cli_tests test_run_cli.cpp)

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
-#include "runner_fixture.hpp"
+#include "scenario_files.hpp"
 #include "vibwalk/runner/output_files.hpp"
 #include "vibwalk/runner/run.hpp"
 
@@ -32,7 +32,7 @@ Outcome run_in(const std::string& name, const std::string& simulation, const std
   if (!run) throw std::runtime_error(d.format());
   RunHooks hooks;
   hooks.stop_at = stop_at;
-  return {execute_run(*run, req, hooks), req.out_dir};
+  return {execute_run(run, req, hooks), req.out_dir};
 }
 
 nlohmann::json summary(const std::string& dir) {
@@ -244,7 +244,7 @@ TEST(Run, DefaultScenarioStandsOnTheVibratingPlatform) {
   Diagnostics d;
   auto run = prepare_run(req, d);
   ASSERT_TRUE(run) << d.format();
-  const RunResult r = execute_run(*run, req, RunHooks{});
+  const RunResult r = execute_run(run, req, RunHooks{});
   ASSERT_EQ(r.exit_code, kExitOk) << r.message;
   const test::Table csv = test::read_csv(req.out_dir + "/channels.csv");
   auto col = [&](const char* name) {
@@ -259,7 +259,7 @@ TEST(Run, DefaultScenarioStandsOnTheVibratingPlatform) {
   }
   EXPECT_GT(pz_max, 0.004);  // the platform does move (5 mm)
   const auto& last = csv.rows.back();
-  const double weight = run->model.total_mass() * run->model.simulation.gravity;
+  const double weight = run->model->total_mass() * run->model->simulation.gravity;
   EXPECT_NEAR(std::strtod(last[col("grf.L.y")].c_str(), nullptr) +
                   std::strtod(last[col("grf.R.y")].c_str(), nullptr),
               weight, 0.2 * weight);

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "runner_fixture.hpp"
+#include "scenario_files.hpp"
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "runner_fixture.hpp"
+#include "scenario_files.hpp"
 
 namespace {
 

@@ -206,6 +206,7 @@ struct Model {
   SimulationDefaults simulation;
 
   int segment_index(const std::string& name) const;  ///< -1 if absent
+  std::vector<std::string> segment_names() const;    ///< in file order
   int joint_index(const std::string& name) const;
   int muscle_index(const std::string& name) const;
   double total_mass() const;

@@ -34,6 +34,8 @@ class MuscleUnit {
   /// Excitation from the controller (clamped to [0, 1]); reaches the muscle after the delay.
   void set_excitation(double e) { excitation_in_ = clamp_input(e); }
   void set_solver_override(std::optional<SolverKind> s) { override_ = s; }
+  /// The muscle's own solver (used when there is no override).
+  void set_own_solver(SolverKind s) { params_.solver = s; }
   SolverKind solver() const { return override_ ? *override_ : params_.solver; }
   void set_fibre_integration(FibreIntegration s) { scheme_ = s; }
 

@@ -1,6 +1,6 @@
-// One scenario run, headless: load and check the scenario and its model, apply the
-// overrides (model < scenario < --set), simulate, stream the channels, write the summary,
-// snapshots and video frames. `vibwalk-run SCENARIO.xml --out DIR` (docs/cli.md).
+// One scenario run, headless: compile the scenario, its model and the overrides
+// (model < scenario < --set) into a RunSetup, run it, stream the channels, write the
+// summary, snapshots and video frames. `vibwalk-run SCENARIO.xml --out DIR` (docs/cli.md).
 #pragma once
 
 #include <functional>
@@ -13,7 +13,7 @@
 
 #include "vibwalk/model/diagnostics.hpp"
 #include "vibwalk/model/model.hpp"
-#include "vibwalk/runner/scenario.hpp"
+#include "vibwalk/setup/run_setup.hpp"
 #include "vibwalk/sim/muscle_set.hpp"
 #include "vibwalk/sim/simulation.hpp"
 
@@ -68,24 +68,9 @@ struct RunHooks {
 enum class RunEnd { finished, interrupted, diverged, failed };
 const char* to_string(RunEnd e);
 
-/// Everything resolved before the run starts: nothing is written until this succeeded.
-struct PreparedRun {
-  Scenario scenario;
-  Model model;
-  std::vector<std::string> sets;
-  std::vector<std::pair<std::string, std::string>> parameters;  ///< every key, resolved
-  SimulationOptions options;
-  MuscleSetOptions muscle_options;
-  double substep = 0;
-  long record_every = 1;  ///< substeps between samples
-  long total_steps = 0;
-  std::vector<double> snapshot_times;                       ///< sorted, within the duration
-  std::vector<std::string> warnings;                        ///< formatted diagnostics and notes
-  std::vector<std::pair<std::string, std::string>> inputs;  ///< file, FNV-1a 64 hash
-};
-
-/// Loads and checks; every problem goes to `diag` (path:line: error: ...).
-std::optional<PreparedRun> prepare_run(const RunRequest& request, Diagnostics& diag);
+/// Compiles the request's scenario and overrides (setup::compile); every problem goes to
+/// `diag` (path:line: error: ...). Nothing is written until this succeeded.
+std::shared_ptr<const setup::RunSetup> prepare_run(const RunRequest& request, Diagnostics& diag);
 
 struct RunResult {
   int exit_code = kExitOk;
@@ -95,8 +80,9 @@ struct RunResult {
   double simulated = 0, wall = 0;
 };
 
-/// Runs a prepared scenario and writes DIR (created if needed).
-RunResult execute_run(PreparedRun& run, const RunRequest& request, const RunHooks& hooks);
+/// Runs a compiled setup and writes DIR (created if needed).
+RunResult execute_run(std::shared_ptr<const setup::RunSetup> setup, const RunRequest& request,
+                      const RunHooks& hooks);
 
 /// prepare_run + execute_run; diagnostics to `err`. Returns the exit code.
 int run_scenario(const RunRequest& request, const RunHooks& hooks, std::ostream& err);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,6 +35,8 @@ struct MuscleRecord {
 class MuscleSet : public Actuator {
  public:
   MuscleSet(const Model& model, MuscleSetOptions options = {});
+  /// The same on a shared read-only model (a RunSetup's): no copy is made.
+  MuscleSet(std::shared_ptr<const Model> model, MuscleSetOptions options = {});
 
   int size() const { return static_cast<int>(units_.size()); }
   /// Excitation of muscle i for the coming substeps, clamped to [0, 1].
@@ -42,6 +45,8 @@ class MuscleSet : public Actuator {
   bool set_excitation(const std::string& name, double e);
   double excitation(int i) const { return excitation_[static_cast<size_t>(i)]; }
   void set_solver_override(std::optional<SolverKind> s);
+  /// Muscle i's own solver (used while no override is set), from the next substep.
+  void set_muscle_solver(int i, SolverKind s);
 
   /// Fibre lengths from the isometric equilibrium at the pose of `state` and the initial
   /// activations, so that nothing jumps at t = 0. Called by the first apply() after
@@ -53,7 +58,7 @@ class MuscleSet : public Actuator {
 
   const std::vector<MuscleRecord>& records() const { return records_; }
   const muscle::MuscleUnit& unit(int i) const { return units_[static_cast<size_t>(i)]; }
-  const Model& model() const { return model_; }
+  const Model& model() const { return *model_; }
 
  private:
   struct PathSample {
@@ -61,7 +66,7 @@ class MuscleSet : public Actuator {
   };
   PathSample path_sample(int i, const BodyState& state, std::vector<Eigen::Vector3d>* p_W);
 
-  Model model_;
+  std::shared_ptr<const Model> model_;
   MuscleSetOptions options_;
   std::vector<muscle::MuscleUnit> units_;
   std::vector<double> excitation_;

@@ -36,6 +36,8 @@ class Simulation {
   /// Builds the body and places it in the standing pose for the initial angles: the
   /// lowest point of the body on the platform top (y = 0), root at x = z = 0.
   explicit Simulation(const Model& model, SimulationOptions options = {});
+  /// The same on a shared read-only model (a RunSetup's): no copy is made.
+  explicit Simulation(std::shared_ptr<const Model> model, SimulationOptions options = {});
   ~Simulation();
 
   /// Not owned; called in the order added. Keep them alive as long as the simulation.
@@ -47,6 +49,11 @@ class Simulation {
   bool run_until(double t);
   /// Back to time 0, the initial pose at rest, actuators reset, the guard cleared.
   void reset();
+  /// The platform follows `motion` (at the absolute time) from the next substep on: a
+  /// change applies from the current time, without a restart (the window's panel). A
+  /// motion whose displacement differs from the current one moves the platform in one
+  /// substep.
+  void set_platform_motion(PlatformMotion motion) { options_.platform = std::move(motion); }
 
   double time() const { return state_.time; }
   double substep() const { return h_; }
@@ -57,14 +64,15 @@ class Simulation {
   /// "t = 1.234 s: joint knee_l.flex: ..." when the guard stopped the run.
   const std::string& stop_message() const { return stop_message_; }
 
-  const Model& model() const { return model_; }
+  const Model& model() const { return *model_; }
+  const std::shared_ptr<const Model>& model_ptr() const { return model_; }
   const SimulationOptions& options() const { return options_; }
   PhysicsWorld& physics() { return *physics_; }
 
  private:
   void place_initial();
 
-  Model model_;
+  std::shared_ptr<const Model> model_;
   SimulationOptions options_;
   JointSubtrees subtrees_;
   double h_ = 1e-3;

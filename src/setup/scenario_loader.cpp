@@ -8,11 +8,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "csv_table.hpp"
-#include "vibwalk/runner/scenario.hpp"
+#include "scenario_excitations.hpp"
+#include "vibwalk/model/names.hpp"
+#include "vibwalk/setup/key_specs.hpp"
+#include "vibwalk/setup/scenario.hpp"
 #include "xml_reader.hpp"
 
-namespace vibwalk::runner {
+namespace vibwalk::setup {
 
 const char* to_string(PlatformKind k) {
   switch (k) {
@@ -30,49 +32,9 @@ const char* to_string(PlatformKind k) {
   return "?";
 }
 
-std::string check_duration(double v) {
-  if (!(v > 0)) return "duration must be > 0 s, got " + xml::format_number(v);
-  return "";
-}
-
-std::string check_substep(double v) {
-  if (!(v > 0 && v <= 0.1)) return "substep must be in (0, 0.1] s, got " + xml::format_number(v);
-  return "";
-}
-
-std::string check_controller(const std::string& kind) {
-  if (kind == "none" || kind == "pd_posture" || kind == "reflex") return "";
-  return "controller kind must be none, pd_posture or reflex, got '" + kind + "'";
-}
-
-std::string check_gain(double v) {
-  if (!(v >= 0)) return "must be >= 0, got " + xml::format_number(v);
-  return "";
-}
-
-std::string check_record_rate(double v) {
-  if (!(v > 0)) return "record rate must be > 0 Hz, got " + xml::format_number(v);
-  return "";
-}
-
 namespace {
 
 using tinyxml2::XMLElement;
-
-std::vector<std::string> split_ws(const std::string& s) {
-  std::istringstream in(s);
-  std::vector<std::string> out;
-  std::string t;
-  while (in >> t) out.push_back(t);
-  return out;
-}
-
-std::string resolve_relative(const std::string& base_file, const std::string& file) {
-  const std::filesystem::path p(file);
-  if (p.is_absolute()) return file;
-  const auto dir = std::filesystem::path(base_file).parent_path();
-  return dir.empty() ? file : (dir / p).lexically_normal().string();
-}
 
 class ScenarioParser {
  public:
@@ -109,7 +71,7 @@ class ScenarioParser {
       const auto v = r_.text(e, "value", true);
       if (k && v) s.sets.push_back({*k, *v, e->GetLineNum()});
     }
-    parse_excitations(root->FirstChildElement("excitations"), s);
+    read_excitations(r_, root->FirstChildElement("excitations"), s);
     parse_platform(root->FirstChildElement("platform"), s);
     parse_record(root->FirstChildElement("record"), s);
     parse_snapshots(root->FirstChildElement("snapshots"), s);
@@ -118,14 +80,14 @@ class ScenarioParser {
   }
 
  private:
-  size_t error_count() {
-    size_t n = 0;
-    for (const auto& d : r_.diag().all()) n += d.severity == Severity::error ? 1 : 0;
-    return n;
-  }
-
-  void range(const XMLElement* e, const std::string& problem) {
-    if (!problem.empty()) r_.error(e, problem);
+  /// The value of an attribute that is also a key: the key table's range, and the same
+  /// message as --set's ("key 'duration': must be > 0, got 0").
+  bool key_ok(const XMLElement* e, const std::string& key, double v,
+              const std::string& pattern = "") {
+    const std::string p = key_spec(pattern.empty() ? key : pattern).range.problem(v);
+    if (p.empty()) return true;
+    r_.error(e, "key '" + key + "': " + p);
+    return false;
   }
 
   void parse_simulation(const XMLElement* e, const XMLElement* root, Scenario& s) {
@@ -137,11 +99,11 @@ class ScenarioParser {
     r_.check_attributes(e, {"duration", "substep", "solver", "activation_integrator"});
     if (const auto d = r_.number(e, "duration", true)) {
       s.duration = *d;
-      range(e, check_duration(*d));
+      key_ok(e, "duration", *d);
     }
     if (const auto h = r_.number(e, "substep", false)) {
       s.substep = *h;
-      range(e, check_substep(*h));
+      key_ok(e, "substep", *h);
     }
     if (const auto t = r_.text(e, "solver", false)) {
       s.solver = solver_from_string(*t);
@@ -170,7 +132,8 @@ class ScenarioParser {
     s.controller_line = c->GetLineNum();
     if (const auto k = r_.text(c, "kind", true)) {
       s.controller = *k;
-      range(c, check_controller(*k));
+      if (*k != "none" && *k != "pd_posture" && *k != "reflex")
+        r_.error(c, "key 'controller': must be none, pd_posture or reflex, got '" + *k + "'");
     }
     if (const auto law = r_.text(c, "law", false)) {
       if (const auto l = pd_law_from_string(*law))
@@ -193,8 +156,7 @@ class ScenarioParser {
     for (const char* a : {"kp_scale", "kd_scale"})
       if (const auto v = r_.number(c, a, false)) {
         (std::string(a) == "kp_scale" ? spec.kp_scale : spec.kd_scale) = *v;
-        if (const std::string p = check_gain(*v); !p.empty())
-          r_.error(c, std::string("attribute '") + a + "' of <controller> " + p);
+        key_ok(c, std::string("controller.") + a, *v);
       }
     for (const XMLElement* g = c->FirstChildElement("gain"); g; g = g->NextSiblingElement("gain"))
       parse_gain(g, spec);
@@ -215,8 +177,7 @@ class ScenarioParser {
       for (const auto& [name, ref] : fields)
         if (const auto v = r_.number(b, name, false)) {
           *ref = *v;
-          if (const std::string p = check_gain(*v); !p.empty())
-            r_.error(b, std::string("attribute '") + name + "' of <balance> " + p);
+          key_ok(b, std::string("controller.balance.") + name, *v);
         }
     }
   }
@@ -230,8 +191,7 @@ class ScenarioParser {
       const char* text = e->Attribute(attr);
       if (!text) return;
       const std::string p = set_reflex_value(rs, key, text, e->GetLineNum());
-      if (!p.empty())
-        r_.error(e, std::string("attribute '") + attr + "' of <" + e->Name() + "> " + p);
+      if (!p.empty()) r_.error(e, "key 'controller.reflex." + key + "': " + p);
     };
     value(c, "sol_ta_gain", "sol_ta_gain");
     for (const XMLElement* m = c->FirstChildElement("reflex"); m;
@@ -286,11 +246,14 @@ class ScenarioParser {
     const auto kp = r_.number(g, "kp", true);
     const auto kd = r_.number(g, "kd", true);
     if (!kp || !kd) return;
+    const std::string level = to_string(e.scope);
+    const std::string family = e.scope == GainScope::kind ? "controller.kind.<KIND>"
+                               : e.scope == GainScope::joint
+                                   ? "controller.joint.<JOINT>"
+                                   : "controller.coordinate.<JOINT>.<COORD>";
     for (const auto& [name, v] : {std::pair<const char*, double>{"kp", *kp}, {"kd", *kd}})
-      if (const std::string p = check_gain(v); !p.empty()) {
-        r_.error(g, std::string("attribute '") + name + "' of <gain> " + p);
+      if (!key_ok(g, "controller." + level + "." + e.name + "." + name, v, family + "." + name))
         return;
-      }
     e.gains = {*kp, *kd};
     auto& map = e.scope == GainScope::kind    ? spec.pd.kind_gains
                 : e.scope == GainScope::joint ? spec.pd.joint_gains
@@ -327,141 +290,6 @@ class ScenarioParser {
       const auto d = r_.number(a, "deg", true);
       if (c && d) s.initial.push_back({*c, *d, a->GetLineNum()});
     }
-  }
-
-  void check_level(const XMLElement* e, const std::string& muscle, double lo, double hi) {
-    if (lo < 0 || hi > 1)
-      r_.error(e, "excitation of '" + muscle + "' must stay in [0, 1], got " +
-                      xml::format_number(lo) + " to " + xml::format_number(hi));
-  }
-
-  double need(const XMLElement* e, const char* name, double fallback = 0, bool required = true) {
-    const auto v = r_.number(e, name, required);
-    return v ? *v : fallback;
-  }
-
-  void parse_excitations(const XMLElement* e, Scenario& s) {
-    if (!e) return;
-    r_.check_attributes(e, {"default"});
-    r_.check_children(e, {"excitation"});
-    s.default_excitation = r_.number_or(e, "default", 0.0);
-    if (s.default_excitation < 0 || s.default_excitation > 1)
-      r_.error(e, "attribute 'default' of <excitations> must be in [0, 1], got " +
-                      xml::format_number(s.default_excitation));
-    for (const XMLElement* x = e->FirstChildElement("excitation"); x;
-         x = x->NextSiblingElement("excitation")) {
-      parse_excitation(x, s);
-    }
-  }
-
-  void parse_excitation(const XMLElement* x, Scenario& s) {
-    ExcitationEntry entry;
-    entry.line = x->GetLineNum();
-    const auto muscle = r_.text(x, "muscle", true);
-    const auto kind = r_.text(x, "kind", true);
-    if (!muscle || !kind) return;
-    entry.muscle = *muscle;
-    ExcitationSchedule& sc = entry.schedule;
-    const size_t errors_before = error_count();
-    if (*kind == "constant") {
-      r_.check_attributes(x, {"muscle", "kind", "value"});
-      sc.kind = ScheduleKind::constant;
-      sc.value = need(x, "value");
-    } else if (*kind == "step") {
-      r_.check_attributes(x, {"muscle", "kind", "before", "after", "at"});
-      sc.kind = ScheduleKind::step;
-      sc.before = need(x, "before");
-      sc.after = need(x, "after");
-      sc.at = need(x, "at");
-    } else if (*kind == "ramp") {
-      r_.check_attributes(x, {"muscle", "kind", "from", "to", "start", "end"});
-      sc.kind = ScheduleKind::ramp;
-      sc.from = need(x, "from");
-      sc.to = need(x, "to");
-      sc.start = need(x, "start");
-      sc.end = need(x, "end");
-      if (!(sc.end > sc.start))
-        r_.error(x, "ramp of '" + entry.muscle + "': end must be after start, got start " +
-                        xml::format_number(sc.start) + " s, end " + xml::format_number(sc.end) +
-                        " s");
-    } else if (*kind == "sine") {
-      r_.check_attributes(x, {"muscle", "kind", "offset", "amplitude", "frequency", "phase"});
-      sc.kind = ScheduleKind::sine;
-      sc.offset = need(x, "offset");
-      sc.amplitude = need(x, "amplitude");
-      sc.frequency = need(x, "frequency");
-      sc.phase_deg = need(x, "phase", 0, false);
-      if (sc.frequency < 0)
-        r_.error(x, "sine of '" + entry.muscle + "': frequency must be >= 0 Hz, got " +
-                        xml::format_number(sc.frequency));
-    } else if (*kind == "pulse") {
-      r_.check_attributes(x, {"muscle", "kind", "low", "high", "period", "width", "start"});
-      sc.kind = ScheduleKind::pulse;
-      sc.low = need(x, "low");
-      sc.high = need(x, "high");
-      sc.period = need(x, "period");
-      sc.width = need(x, "width");
-      sc.start = need(x, "start", 0, false);
-      if (!(sc.period > 0) || !(sc.width > 0) || sc.width > sc.period)
-        r_.error(x, "pulse of '" + entry.muscle + "': needs period > 0 and 0 < width <= period, " +
-                        "got period " + xml::format_number(sc.period) + " s, width " +
-                        xml::format_number(sc.width) + " s");
-    } else if (*kind == "table") {
-      r_.check_attributes(x, {"muscle", "kind", "points"});
-      sc.kind = ScheduleKind::table;
-      const auto pts = r_.numbers(x, "points", true);
-      if (pts) {
-        if (pts->size() < 2 || pts->size() % 2 != 0) {
-          r_.error(x, "table of '" + entry.muscle +
-                          "': 'points' needs pairs of time [s] and excitation, got " +
-                          std::to_string(pts->size()) + " numbers");
-        } else {
-          for (size_t k = 0; k < pts->size(); k += 2) {
-            if (!sc.t.empty() && (*pts)[k] <= sc.t.back()) {
-              r_.error(x, "table of '" + entry.muscle + "': times must increase, got " +
-                              xml::format_number((*pts)[k]) + " after " +
-                              xml::format_number(sc.t.back()));
-              break;
-            }
-            sc.t.push_back((*pts)[k]);
-            sc.e.push_back((*pts)[k + 1]);
-          }
-        }
-      }
-    } else if (*kind == "csv") {
-      r_.check_attributes(x, {"muscle", "kind", "file", "column"});
-      sc.kind = ScheduleKind::csv;
-      const auto f = r_.text(x, "file", true);
-      sc.column = r_.text(x, "column", false).value_or("");
-      if (f) {
-        sc.file = resolve_relative(r_.path(), *f);
-        std::string err;
-        const auto table = read_csv_table(sc.file, &err);
-        if (!table) {
-          r_.error(x, "cannot read the excitation CSV: " + err);
-        } else {
-          entry.csv_names = table->names;
-          entry.csv_columns = table->columns;
-          for (size_t k = 1; k < table->columns.size(); ++k)
-            for (double v : table->columns[k])
-              if (v < 0 || v > 1) {
-                r_.error(x, "excitation CSV '" + *f + "' column '" + table->names[k] +
-                                "' must stay in [0, 1], got " + xml::format_number(v));
-                k = table->columns.size();
-                break;
-              }
-        }
-      }
-    } else {
-      r_.error(x,
-               "attribute 'kind' of <excitation> must be constant, step, ramp, sine, pulse, "
-               "table or csv, got '" +
-                   *kind + "'");
-      return;
-    }
-    if (error_count() == errors_before && sc.kind != ScheduleKind::csv)
-      check_level(x, entry.muscle, sc.min_value(), sc.max_value());
-    s.excitations.push_back(std::move(entry));
   }
 
   std::optional<Sine> parse_sine(const XMLElement* e, bool check = true) {
@@ -531,13 +359,13 @@ class ScenarioParser {
     r_.check_attributes(e, {"rate", "channels", "exclude"});
     if (const auto rate = r_.number(e, "rate", false)) {
       s.record.rate = *rate;
-      range(e, check_record_rate(*rate));
+      key_ok(e, "record.rate", *rate);
     }
     if (const auto c = r_.text(e, "channels", false)) {
-      s.record.channels = split_ws(*c);
+      s.record.channels = split_words(*c);
       if (s.record.channels.empty()) r_.error(e, "attribute 'channels' of <record> is empty");
     }
-    if (const auto x = r_.text(e, "exclude", false)) s.record.exclude = split_ws(*x);
+    if (const auto x = r_.text(e, "exclude", false)) s.record.exclude = split_words(*x);
   }
 
   void parse_snapshots(const XMLElement* e, Scenario& s) {
@@ -545,13 +373,8 @@ class ScenarioParser {
     s.snapshots_line = e->GetLineNum();
     r_.check_attributes(e, {"times"});
     if (const auto t = r_.numbers(e, "times", true)) {
-      for (double v : *t) {
-        if (v < 0) {
-          r_.error(e, "snapshot times must be >= 0 s, got " + xml::format_number(v));
-          continue;
-        }
-        s.snapshots.push_back(v);
-      }
+      for (double v : *t)
+        if (key_ok(e, "snapshots.times", v)) s.snapshots.push_back(v);
     }
   }
 
@@ -562,9 +385,9 @@ class ScenarioParser {
     s.guard.max_angular_speed = r_.number_or(e, "max_angular_speed", s.guard.max_angular_speed);
     s.guard.max_limit_excess_deg =
         r_.number_or(e, "max_limit_excess", s.guard.max_limit_excess_deg);
-    if (!(s.guard.max_speed > 0) || !(s.guard.max_angular_speed > 0) ||
-        !(s.guard.max_limit_excess_deg > 0))
-      r_.error(e, "<guard> bounds must be > 0");
+    key_ok(e, "guard.max_speed", s.guard.max_speed);
+    key_ok(e, "guard.max_angular_speed", s.guard.max_angular_speed);
+    key_ok(e, "guard.max_limit_excess", s.guard.max_limit_excess_deg);
   }
 
   xml::Reader r_;
@@ -604,4 +427,4 @@ std::optional<Scenario> load_scenario(const std::string& path, Diagnostics& diag
   return load_scenario_from_string(s.str(), path, diag);
 }
 
-}  // namespace vibwalk::runner
+}  // namespace vibwalk::setup

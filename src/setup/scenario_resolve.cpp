@@ -3,18 +3,13 @@
 #include <cmath>
 #include <set>
 
-#include "vibwalk/runner/glob.hpp"
-#include "vibwalk/runner/scenario.hpp"
+#include "vibwalk/model/names.hpp"
+#include "vibwalk/setup/scenario.hpp"
 #include "xml_reader.hpp"
 
-namespace vibwalk::runner {
+namespace vibwalk::setup {
 
 namespace {
-
-std::string did_you_mean(const std::string& name, const std::vector<std::string>& known) {
-  const std::string near = nearest_name(name, known);
-  return near.empty() ? std::string() : " (did you mean '" + near + "'?)";
-}
 
 std::vector<std::string> segment_names(const Model& model) {
   std::vector<std::string> names;
@@ -170,4 +165,4 @@ std::optional<PlatformMotion> make_platform_motion(const PlatformSpec& spec, std
   return m;
 }
 
-}  // namespace vibwalk::runner
+}  // namespace vibwalk::setup

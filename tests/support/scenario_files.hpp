@@ -1,5 +1,5 @@
-// Helpers for the runner tests: scenario files in a temporary folder that use the default
-// model, file reading, CSV parsing.
+// Helpers for the tests that write scenario files: a temporary folder, scenarios on the
+// default model, file reading, CSV parsing.
 #pragma once
 
 #include <gtest/gtest.h>

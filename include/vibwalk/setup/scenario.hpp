@@ -10,13 +10,13 @@
 
 #include "vibwalk/model/diagnostics.hpp"
 #include "vibwalk/model/model.hpp"
-#include "vibwalk/runner/excitation.hpp"
 #include "vibwalk/sim/control/pd_posture.hpp"
 #include "vibwalk/sim/control/reflex.hpp"
 #include "vibwalk/sim/divergence_guard.hpp"
+#include "vibwalk/sim/excitation.hpp"
 #include "vibwalk/sim/platform_motion.hpp"
 
-namespace vibwalk::runner {
+namespace vibwalk::setup {
 
 /// A line-tagged request of the scenario file that names something in the model.
 struct ExcitationEntry {
@@ -177,11 +177,4 @@ bool resolve_against_model(Scenario& scenario, const Model& model, Diagnostics& 
 /// returns nothing and sets `error` ("path:line: error: ...").
 std::optional<PlatformMotion> make_platform_motion(const PlatformSpec& spec, std::string* error);
 
-/// Range checks shared by the file reader and --set: "" when fine, else the message.
-std::string check_duration(double v);
-std::string check_substep(double v);
-std::string check_record_rate(double v);
-std::string check_controller(const std::string& kind);  ///< none, pd_posture or reflex
-std::string check_gain(double v);
-
-}  // namespace vibwalk::runner
+}  // namespace vibwalk::setup

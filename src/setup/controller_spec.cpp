@@ -3,10 +3,11 @@
 #include <limits>
 #include <set>
 
-#include "vibwalk/runner/scenario.hpp"
+#include "vibwalk/setup/key_specs.hpp"
+#include "vibwalk/setup/scenario.hpp"
 #include "xml_reader.hpp"
 
-namespace vibwalk::runner {
+namespace vibwalk::setup {
 
 ControllerSpec::ControllerSpec() : pd(pd_default_params()) {
   pd.muscle_tone = -1;  // the scenario's <excitations> drive the muscles
@@ -65,9 +66,9 @@ PdPostureParams controller_pd_params(
   return p;
 }
 
-}  // namespace vibwalk::runner
+}  // namespace vibwalk::setup
 
-namespace vibwalk::runner {
+namespace vibwalk::setup {
 
 namespace {
 
@@ -155,12 +156,10 @@ std::string set_reflex_value(ReflexSpec& spec, const std::string& key, const std
                         : std::string("not a number: '") + text + "'" +
                               (field->start_allowed ? " (or 'start')" : "");
     v = *x;
-    const std::string& k = field->key;
-    const bool nonneg = k == "delay" || k == "velocity_gain" || k == "lean.delay" ||
-                        k == "com_balance.delay" || k == "frontal_balance.delay";
-    if (nonneg && v < 0) return "must be >= 0, got " + xml::format_number(v);
-    if ((k == "com_balance.inhibition" || k == "frontal_balance.had_share") && (v < 0 || v > 1))
-      return "must be in [0, 1], got " + xml::format_number(v);
+    const bool global = key == field->key;
+    const std::string pattern =
+        std::string("controller.reflex.") + (global ? "" : "<TYPE>.") + field->key;
+    if (std::string p = key_spec(pattern).range.problem(v); !p.empty()) return p;
   }
   spec.values[key] = v;
   spec.lines[key] = line;
@@ -196,4 +195,4 @@ ReflexParams controller_reflex_params(
   return p;
 }
 
-}  // namespace vibwalk::runner
+}  // namespace vibwalk::setup

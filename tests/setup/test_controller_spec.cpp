@@ -2,15 +2,14 @@
 // --set reaches the same fields, and each bad input has its exact message and line.
 #include <gtest/gtest.h>
 
-#include "model_fixture.hpp"
-#include "runner_fixture.hpp"
+#include "default_model.hpp"
+#include "scenario_files.hpp"
 #include "vibwalk/model/loader.hpp"
-#include "vibwalk/runner/parameters.hpp"
-#include "vibwalk/runner/run.hpp"
-#include "vibwalk/runner/scenario.hpp"
+#include "vibwalk/setup/parameters.hpp"
+#include "vibwalk/setup/scenario.hpp"
 
 using namespace vibwalk;
-using namespace vibwalk::runner;
+using namespace vibwalk::setup;
 using vibwalk::test::scenario_xml;
 
 namespace {
@@ -101,7 +100,7 @@ TEST(ControllerSpec, BadInputMessages) {
        "s.xml:4: error: attribute 'mobility' of <controller> must be model or simulation, got "
        "'bullet'\n"},
       {"  <controller kind=\"pd_posture\" kp_scale=\"-1\"/>\n",
-       "s.xml:4: error: attribute 'kp_scale' of <controller> must be >= 0, got -1\n"},
+       "s.xml:4: error: key 'controller.kp_scale': must be >= 0, got -1\n"},
       {"  <controller kind=\"pd_posture\">\n    <gain kind=\"hip\" joint=\"hip_l\" kp=\"1\" "
        "kd=\"1\"/>\n  </controller>\n",
        "s.xml:5: error: <gain> needs exactly one of 'kind', 'joint' or 'coordinate', got 2\n"},
@@ -111,9 +110,9 @@ TEST(ControllerSpec, BadInputMessages) {
        "s.xml:5: error: <gain> is missing required attribute 'kd'\n"},
       {"  <controller kind=\"pd_posture\">\n    <gain kind=\"hip\" kp=\"-3\" kd=\"1\"/>\n  "
        "</controller>\n",
-       "s.xml:5: error: attribute 'kp' of <gain> must be >= 0, got -3\n"},
+       "s.xml:5: error: key 'controller.kind.hip.kp': must be >= 0, got -3\n"},
       {"  <controller kind=\"pd_posture\">\n    <balance kd_z=\"-0.5\"/>\n  </controller>\n",
-       "s.xml:5: error: attribute 'kd_z' of <balance> must be >= 0, got -0.5\n"},
+       "s.xml:5: error: key 'controller.balance.kd_z': must be >= 0, got -0.5\n"},
       {"  <controller kind=\"pd_posture\">\n    <gain kind=\"hips\" kp=\"1\" kd=\"1\"/>\n  "
        "</controller>\n",
        "s.xml:5: error: <gain>: unknown joint kind 'hips' (did you mean 'hip'?)\n"},
@@ -219,14 +218,14 @@ TEST(ControllerSpec, ReflexBadInputMessages) {
   const std::pair<std::string, std::string> cases[] = {
       {"  <controller kind=\"reflex\">\n    <reflex muscle=\"SOL\" delay=\"-0.01\"/>\n  "
        "</controller>\n",
-       "s.xml:5: error: attribute 'delay' of <reflex> must be >= 0, got -0.01\n"},
+       "s.xml:5: error: key 'controller.reflex.SOL.delay': must be >= 0, got -0.01\n"},
       {"  <controller kind=\"reflex\">\n    <reflex muscle=\"SOL\" length_offset=\"long\"/>\n  "
        "</controller>\n",
-       "s.xml:5: error: attribute 'length_offset' of <reflex> not a number: 'long' (or "
-       "'start')\n"},
+       "s.xml:5: error: key 'controller.reflex.SOL.length_offset': not a number: 'long' "
+       "(or 'start')\n"},
       {"  <controller kind=\"reflex\">\n    <reflex muscle=\"SOL\" force_gain=\"start\"/>\n  "
        "</controller>\n",
-       "s.xml:5: error: attribute 'force_gain' of <reflex> not a number: 'start'\n"},
+       "s.xml:5: error: key 'controller.reflex.SOL.force_gain': not a number: 'start'\n"},
       {"  <controller kind=\"reflex\">\n    <reflex muscle=\"SOLE\" prestim=\"0.1\"/>\n  "
        "</controller>\n",
        "s.xml:5: error: <reflex>: the model has no muscle of type 'SOLE' (did you mean "
@@ -234,13 +233,15 @@ TEST(ControllerSpec, ReflexBadInputMessages) {
       {"  <controller kind=\"reflex\">\n    <reflex prestim=\"0.1\"/>\n  </controller>\n",
        "s.xml:5: error: <reflex> is missing required attribute 'muscle'\n"},
       {"  <controller kind=\"reflex\">\n    <com_balance inhibition=\"2\"/>\n  </controller>\n",
-       "s.xml:5: error: attribute 'inhibition' of <com_balance> must be in [0, 1], got 2\n"},
+       "s.xml:5: error: key 'controller.reflex.com_balance.inhibition': must be in [0, 1], got "
+       "2\n"},
       {"  <controller kind=\"reflex\">\n    <frontal_balance had_share=\"1.5\"/>\n  "
        "</controller>\n",
-       "s.xml:5: error: attribute 'had_share' of <frontal_balance> must be in [0, 1], got 1.5\n"},
+       "s.xml:5: error: key 'controller.reflex.frontal_balance.had_share': must be in [0, 1], "
+       "got 1.5\n"},
       {"  <controller kind=\"reflex\">\n    <frontal_balance delay=\"-1\"/>\n  "
        "</controller>\n",
-       "s.xml:5: error: attribute 'delay' of <frontal_balance> must be >= 0, got -1\n"},
+       "s.xml:5: error: key 'controller.reflex.frontal_balance.delay': must be >= 0, got -1\n"},
       {"  <controller kind=\"reflex\">\n    <lean segment=\"sacrun\"/>\n  </controller>\n",
        "s.xml:5: error: <lean>: unknown segment 'sacrun' (did you mean 'sacrum'?)\n"},
   };

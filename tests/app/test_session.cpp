@@ -122,9 +122,9 @@ TEST(Session, RescaleChangesTheStandingHeight) {
   EXPECT_NEAR(s.model().total_mass(), 60.0, 1e-6);
   EXPECT_NEAR(s.simulation().model().total_mass(), 60.0, 1e-6);
   EXPECT_NEAR(standing_height(s.model(), s.poses()) / top0, 1.60 / 1.741, 1e-6);
+  // The same rule and words as the model file's and --set's (one key table).
   EXPECT_FALSE(s.rescale(-1, 60));
-  EXPECT_EQ(s.errors(),
-            "subject: error: height must be within (0.3, 3) m and mass within (5, 500) kg");
+  EXPECT_EQ(s.errors(), "window: error: key 'subject.height': must be > 0, got -1");
   EXPECT_NEAR(s.model().subject.height, 1.60, 1e-12);
 }
 

@@ -1,8 +1,9 @@
 // Every value a run can override, by key: the scenario's (duration, substep, solver,
 // platform.amplitude, ...) and the model's (subject.height, muscle.VAS_L.f_max,
-// joint.knee_l.stiffness, constants.fl_exponent, ...). Scenario <set> elements and
-// --set key=value use the same keys; values are SI, angles in degrees. The key list is
-// in docs/scenario-format.md.
+// joint.knee_l.stiffness, constants.fl_exponent, ...). Scenario <set> elements, --set
+// key=value, the window's panels, Python and the optimizer use the same keys; values are
+// SI, angles in degrees. Each key's unit, range and doc are in the key table
+// (key_specs.hpp), which docs/scenario-format.md shows.
 #pragma once
 
 #include <functional>
@@ -11,12 +12,13 @@
 #include <vector>
 
 #include "vibwalk/model/model.hpp"
-#include "vibwalk/runner/scenario.hpp"
+#include "vibwalk/setup/scenario.hpp"
 
-namespace vibwalk::runner {
+namespace vibwalk::setup {
 
 struct Parameter {
   std::string key;
+  std::string pattern;       ///< its family in the key table ("muscle.<MUSCLE>.f_max")
   std::string unit;          ///< "m", "s", "Hz", "deg", "-", ...; "" for a word (solver, bool)
   bool model_value = false;  ///< true: a model file value (the model is re-resolved)
   std::function<std::string()> get;
@@ -45,11 +47,10 @@ class ParameterTable {
 
  private:
   void build();
-  void build_controller();
   Model& model_;
   Scenario& scenario_;
   std::vector<Parameter> params_;
   bool model_changed_ = false;
 };
 
-}  // namespace vibwalk::runner
+}  // namespace vibwalk::setup

@@ -1,8 +1,12 @@
-#include "vibwalk/runner/glob.hpp"
+#include "vibwalk/model/names.hpp"
 
 #include <fnmatch.h>
 
-namespace vibwalk::runner {
+#include <sstream>
+
+#include "vibwalk/model/diagnostics.hpp"
+
+namespace vibwalk {
 
 bool is_glob(const std::string& pattern) {
   return pattern.find_first_of("*?[") != std::string::npos;
@@ -25,4 +29,17 @@ std::vector<size_t> select_names(const std::vector<std::string>& names,
   return out;
 }
 
-}  // namespace vibwalk::runner
+std::vector<std::string> split_words(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> out;
+  std::string w;
+  while (in >> w) out.push_back(w);
+  return out;
+}
+
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& known) {
+  const std::string near = nearest_name(name, known);
+  return near.empty() ? std::string() : " (did you mean '" + near + "'?)";
+}
+
+}  // namespace vibwalk

@@ -5,7 +5,7 @@
 #include <charconv>
 #include <string>
 
-namespace vibwalk::runner {
+namespace vibwalk {
 
 /// Appends the shortest round-trip text of `v` to `out` (no NaN/inf expected; written as
 /// "nan"/"inf" by to_chars if they ever occur).
@@ -21,4 +21,4 @@ inline std::string format_double(double v) {
   return s;
 }
 
-}  // namespace vibwalk::runner
+}  // namespace vibwalk

@@ -1,12 +1,12 @@
-#include "vibwalk/runner/excitation.hpp"
+#include "vibwalk/sim/excitation.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "format.hpp"
+#include "vibwalk/model/number_format.hpp"
 
-namespace vibwalk::runner {
+namespace vibwalk {
 
 const char* to_string(ScheduleKind k) {
   switch (k) {
@@ -164,6 +164,11 @@ void ExcitationController::apply(double t, double /*h*/, const BodyState& /*stat
     muscles_.set_excitation(i, schedules_[static_cast<size_t>(i)].at_time(t));
 }
 
+void ExcitationController::set_schedule(int i, ExcitationSchedule schedule) {
+  if (i >= 0 && static_cast<size_t>(i) < schedules_.size())
+    schedules_[static_cast<size_t>(i)] = std::move(schedule);
+}
+
 std::vector<double> ExcitationController::values_at(double t) const {
   std::vector<double> v;
   v.reserve(schedules_.size());
@@ -171,4 +176,4 @@ std::vector<double> ExcitationController::values_at(double t) const {
   return v;
 }
 
-}  // namespace vibwalk::runner
+}  // namespace vibwalk

@@ -3,13 +3,13 @@
 
 #include <cmath>
 
-#include "model_fixture.hpp"
-#include "runner_fixture.hpp"
+#include "default_model.hpp"
+#include "scenario_files.hpp"
 #include "vibwalk/model/loader.hpp"
-#include "vibwalk/runner/scenario.hpp"
+#include "vibwalk/setup/scenario.hpp"
 
 using namespace vibwalk;
-using namespace vibwalk::runner;
+using namespace vibwalk::setup;
 using vibwalk::test::scenario_xml;
 
 namespace {
@@ -128,13 +128,13 @@ TEST(Scenario, BadInputMessages) {
        "s.xml:1: error: missing <simulation duration=\"...\"/>\n"},
       {scenario_xml("substep=\"0.001\"", ""),
        "s.xml:3: error: <simulation> is missing required attribute 'duration'\n"},
-      {scenario_xml("duration=\"0\"", ""), "s.xml:3: error: duration must be > 0 s, got 0\n"},
+      {scenario_xml("duration=\"0\"", ""), "s.xml:3: error: key 'duration': must be > 0, got 0\n"},
       {scenario_xml("duration=\"abc\"", ""),
        "s.xml:3: error: attribute 'duration' of <simulation> is not a number: 'abc'\n"},
       {scenario_xml("duration=\"nan\"", ""),
        "s.xml:3: error: attribute 'duration' of <simulation> must be a finite number, got 'nan'\n"},
       {scenario_xml("duration=\"1\" substep=\"0.5\"", ""),
-       "s.xml:3: error: substep must be in (0, 0.1] s, got 0.5\n"},
+       "s.xml:3: error: key 'substep': must be in (0, 0.1], got 0.5\n"},
       {scenario_xml("duration=\"1\" solver=\"euler\"", ""),
        "s.xml:3: error: attribute 'solver' of <simulation> must be newton_raphson or "
        "velocity_integration, got 'euler'\n"},
@@ -144,7 +144,7 @@ TEST(Scenario, BadInputMessages) {
       {scenario_xml(sim, "  <root mode=\"floating\"/>\n"),
        "s.xml:4: error: attribute 'mode' of <root> must be free or held, got 'floating'\n"},
       {scenario_xml(sim, "  <controller kind=\"reflexes\"/>\n"),
-       "s.xml:4: error: controller kind must be none, pd_posture or reflex, got 'reflexes'\n"},
+       "s.xml:4: error: key 'controller': must be none, pd_posture or reflex, got 'reflexes'\n"},
       {scenario_xml(sim, "  <root mode=\"held\"/>\n"),
        "s.xml:4: error: <root> is missing required attribute 'segment'\n"},
       {scenario_xml(
@@ -207,11 +207,11 @@ TEST(Scenario, BadInputMessages) {
        "s.xml:4: error: cannot read the platform CSV: /nonexistent/p.csv: error: cannot open "
        "platform motion file\n"},
       {scenario_xml(sim, "  <record rate=\"0\"/>\n"),
-       "s.xml:4: error: record rate must be > 0 Hz, got 0\n"},
+       "s.xml:4: error: key 'record.rate': must be > 0, got 0\n"},
       {scenario_xml(sim, "  <snapshots times=\"1 -2\"/>\n"),
-       "s.xml:4: error: snapshot times must be >= 0 s, got -2\n"},
+       "s.xml:4: error: key 'snapshots.times': must be >= 0, got -2\n"},
       {scenario_xml(sim, "  <guard max_speed=\"0\"/>\n"),
-       "s.xml:4: error: <guard> bounds must be > 0\n"},
+       "s.xml:4: error: key 'guard.max_speed': must be > 0, got 0\n"},
       {scenario_xml(sim, "  <record rate=\"100\"\n"), ""},  // malformed: checked below
   };
   for (size_t i = 0; i + 1 < cases.size(); ++i)

@@ -9,7 +9,7 @@
 #include "vibwalk/sim/actuator.hpp"
 #include "vibwalk/sim/muscle_set.hpp"
 
-namespace vibwalk::runner {
+namespace vibwalk {
 
 enum class ScheduleKind { constant, step, ramp, sine, pulse, table, csv };
 const char* to_string(ScheduleKind k);
@@ -49,10 +49,13 @@ class ExcitationController : public Actuator {
   void apply(double t, double h, const BodyState& state, BodyCommands& commands) override;
   /// The schedules' values at time t, for the initial activations.
   std::vector<double> values_at(double t) const;
+  /// Replaces muscle i's schedule from the next substep (the window's sliders).
+  void set_schedule(int i, ExcitationSchedule schedule);
+  const std::vector<ExcitationSchedule>& schedules() const { return schedules_; }
 
  private:
   MuscleSet& muscles_;
   std::vector<ExcitationSchedule> schedules_;
 };
 
-}  // namespace vibwalk::runner
+}  // namespace vibwalk

@@ -1,8 +1,8 @@
-#include "vibwalk/runner/run_channels.hpp"
+#include "vibwalk/sim/record_channels.hpp"
 
-#include "vibwalk/runner/glob.hpp"
+#include "vibwalk/model/names.hpp"
 
-namespace vibwalk::runner {
+namespace vibwalk {
 
 namespace {
 constexpr size_t kPerMuscle = 9;
@@ -11,7 +11,8 @@ const char* const kMuscleQuantity[kPerMuscle] = {
 const char* const kMuscleUnit[kPerMuscle] = {"-", "-", "m", "m/s", "m", "N", "N", "N", "N"};
 }  // namespace
 
-RunChannels::RunChannels(const Model& model) : state_(model), muscle_count_(model.muscles.size()) {
+RecordChannels::RecordChannels(const Model& model)
+    : state_(model), muscle_count_(model.muscles.size()) {
   all_.push_back(state_.channels()[0]);  // time
   for (const Muscle& m : model.muscles)
     for (size_t q = 0; q < kPerMuscle; ++q)
@@ -20,8 +21,8 @@ RunChannels::RunChannels(const Model& model) : state_(model), muscle_count_(mode
   select({"*"}, {});
 }
 
-void RunChannels::select(const std::vector<std::string>& include,
-                         const std::vector<std::string>& exclude) {
+void RecordChannels::select(const std::vector<std::string>& include,
+                            const std::vector<std::string>& exclude) {
   std::vector<std::string> names;
   for (size_t i = 1; i < all_.size(); ++i) names.push_back(all_[i].name);
   index_ = {0};
@@ -30,8 +31,8 @@ void RunChannels::select(const std::vector<std::string>& include,
   for (size_t i : index_) selected_.push_back(all_[i]);
 }
 
-void RunChannels::fill(const BodyState& state, const std::vector<MuscleRecord>& muscles,
-                       std::vector<double>& row) {
+void RecordChannels::fill(const BodyState& state, const std::vector<MuscleRecord>& muscles,
+                          std::vector<double>& row) {
   state_.fill(state, state_row_);
   full_.resize(all_.size());
   full_[0] = state_row_[0];
@@ -55,4 +56,4 @@ void RunChannels::fill(const BodyState& state, const std::vector<MuscleRecord>& 
   for (size_t i = 0; i < index_.size(); ++i) row[i] = full_[index_[i]];
 }
 
-}  // namespace vibwalk::runner
+}  // namespace vibwalk

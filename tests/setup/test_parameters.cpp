@@ -2,12 +2,12 @@
 // model < scenario < --set; unknown keys name the nearest key.
 #include <gtest/gtest.h>
 
-#include "runner_fixture.hpp"
-#include "vibwalk/runner/parameters.hpp"
-#include "vibwalk/runner/run.hpp"
+#include "scenario_files.hpp"
+#include "vibwalk/setup/parameters.hpp"
+#include "vibwalk/setup/run_setup.hpp"
 
 using namespace vibwalk;
-using namespace vibwalk::runner;
+using namespace vibwalk::setup;
 
 namespace {
 
@@ -17,23 +17,33 @@ std::string write_scenario(const std::string& name, const std::string& simulatio
   return test::write_file(dir + "/s.xml", test::scenario_xml(simulation, body));
 }
 
-/// Prepares the scenario with the given --set list; fails the test on errors.
-PreparedRun prepare(const std::string& scenario, const std::vector<std::string>& sets) {
-  RunRequest req;
-  req.scenario_path = scenario;
-  req.sets = sets;
+SetupRequest request(const std::string& scenario, const std::vector<std::string>& sets) {
+  SetupRequest req;
+  req.path = scenario;
+  for (const std::string& a : sets) {
+    std::string problem;
+    const auto o = parse_assignment(a, &problem);
+    if (!o) throw std::runtime_error(problem);
+    req.overrides.push_back(*o);
+  }
+  return req;
+}
+
+/// Compiles the scenario with the given --set list; fails the test on errors.
+RunSetup prepare(const std::string& scenario, const std::vector<std::string>& sets) {
   Diagnostics d;
-  auto run = prepare_run(req, d);
+  auto run = compile(request(scenario, sets), d);
   if (!run) throw std::runtime_error(d.format());
-  return std::move(*run);
+  return *run;
 }
 
 std::string prepare_error(const std::string& scenario, const std::vector<std::string>& sets) {
-  RunRequest req;
-  req.scenario_path = scenario;
-  req.sets = sets;
+  for (const std::string& a : sets) {  // vibwalk-run's own check of the argument
+    std::string problem;
+    if (!parse_assignment(a, &problem)) return "--set: error: " + problem + "\n";
+  }
   Diagnostics d;
-  auto run = prepare_run(req, d);
+  auto run = compile(request(scenario, sets), d);
   EXPECT_FALSE(run);
   return test::errors_only(d.format());
 }
@@ -49,7 +59,7 @@ const Joint& joint(const Model& m, const char* name) {
 
 TEST(Parameters, DocumentedScenarioKeysReachTheRun) {
   const std::string s = write_scenario("keys", "duration=\"1\"", "");
-  const PreparedRun r = prepare(
+  const RunSetup r = prepare(
       s,
       {"solver=velocity_integration", "duration=0.25", "substep=0.0005", "platform.amplitude=0.003",
        "platform.frequency=4.5", "platform.phase=30", "activation.integrator=forward_euler",
@@ -63,7 +73,7 @@ TEST(Parameters, DocumentedScenarioKeysReachTheRun) {
   EXPECT_EQ(r.options.substep, 0.0005);
   EXPECT_EQ(r.total_steps, 500);
   EXPECT_EQ(r.record_every, 4);
-  EXPECT_EQ(r.model.constants.integrator, ActivationIntegrator::forward_euler);
+  EXPECT_EQ(r.model->constants.integrator, ActivationIntegrator::forward_euler);
   EXPECT_EQ(r.options.base, BaseMode::fixed);
   EXPECT_EQ(r.scenario.record.channels, (std::vector<std::string>{"com.*", "VAS_L.force"}));
   EXPECT_EQ(r.scenario.record.exclude, (std::vector<std::string>{"com.vx"}));
@@ -74,45 +84,45 @@ TEST(Parameters, DocumentedScenarioKeysReachTheRun) {
   // The platform motion itself, analytically: z = A sin(2 pi f t + phase).
   const double t = 0.1;
   EXPECT_NEAR(r.options.platform.at(t).z, 0.003 * std::sin(2 * M_PI * 4.5 * t + M_PI / 6), 1e-15);
-  const int knee = r.model.joint_index("knee_l");
+  const int knee = r.model->joint_index("knee_l");
   EXPECT_NEAR(r.options.initial_angles[static_cast<size_t>(knee)][0], 12 * M_PI / 180, 1e-15);
-  const int vas = r.model.muscle_index("VAS_L");
+  const int vas = r.model->muscle_index("VAS_L");
   EXPECT_EQ(r.muscle_options.initial_activations[static_cast<size_t>(vas)], 0.3);
   EXPECT_EQ(r.scenario.muscle_schedules[static_cast<size_t>(vas)].at_time(0.7), 0.3);
 }
 
 TEST(Parameters, ModelKeysReachTheResolvedModel) {
   const std::string s = write_scenario("modelkeys", "duration=\"1\"", "");
-  const PreparedRun base = prepare(s, {});
-  const PreparedRun r = prepare(s, {"subject.height=1.9",
-                                    "subject.mass=80",
-                                    "muscle.VAS_L.f_max=7000",
-                                    "muscle.VAS_L.l_opt=0.1",
-                                    "muscle.VAS_L.v_max=10",
-                                    "muscle.VAS_L.l_slack=0.25",
-                                    "muscle.SOL_R.solver=velocity_integration",
-                                    "joint.knee_l.stiffness=123",
-                                    "joint.knee_l.damping=4.5",
-                                    "joint.knee_l.flex.hi=170",
-                                    "joint.knee_l.flex.rest=5",
-                                    "constants.fl_exponent=4",
-                                    "constants.tau_act=0.02",
-                                    "constants.a_min=0.02",
-                                    "segment.thigh_l.length=0.45",
-                                    "platform.friction=0.8",
-                                    "simulation.gravity=9.8",
-                                    "scale.mass=1.1",
-                                    "platform.contact_stiffness=2e6",
-                                    "platform.contact_damping=4000",
-                                    "muscle.VAS_L.path=joint_angle",
-                                    "root.segment=spine"});
-  const Model& m = r.model;
+  const RunSetup base = prepare(s, {});
+  const RunSetup r = prepare(s, {"subject.height=1.9",
+                                 "subject.mass=80",
+                                 "muscle.VAS_L.f_max=7000",
+                                 "muscle.VAS_L.l_opt=0.1",
+                                 "muscle.VAS_L.v_max=10",
+                                 "muscle.VAS_L.l_slack=0.25",
+                                 "muscle.SOL_R.solver=velocity_integration",
+                                 "joint.knee_l.stiffness=123",
+                                 "joint.knee_l.damping=4.5",
+                                 "joint.knee_l.flex.hi=170",
+                                 "joint.knee_l.flex.rest=5",
+                                 "constants.fl_exponent=4",
+                                 "constants.tau_act=0.02",
+                                 "constants.a_min=0.02",
+                                 "segment.thigh_l.length=0.45",
+                                 "platform.friction=0.8",
+                                 "simulation.gravity=9.8",
+                                 "scale.mass=1.1",
+                                 "platform.contact_stiffness=2e6",
+                                 "platform.contact_damping=4000",
+                                 "muscle.VAS_L.path=joint_angle",
+                                 "root.segment=spine"});
+  const Model& m = *r.model;
   EXPECT_EQ(m.subject.height, 1.9);
   EXPECT_EQ(m.subject.mass, 80);
   EXPECT_EQ(m.subject.scale_mass, 1.1);
   // Resolved: F_max scales with (M / reference_mass)^(2/3), lengths with the height ratio.
-  const double kf = std::pow(80 * 1.1 / base.model.subject.reference_mass, 2.0 / 3.0);
-  const double kl = 1.9 / base.model.subject.reference_height;
+  const double kf = std::pow(80 * 1.1 / base.model->subject.reference_mass, 2.0 / 3.0);
+  const double kl = 1.9 / base.model->subject.reference_height;
   EXPECT_NEAR(muscle_of(m, "VAS_L").f_max, 7000 * kf, 1e-9);
   EXPECT_NEAR(muscle_of(m, "VAS_L").l_opt, 0.1 * kl, 1e-12);
   EXPECT_NEAR(muscle_of(m, "VAS_L").l_slack, 0.25 * kl, 1e-12);
@@ -146,12 +156,9 @@ TEST(Parameters, ModelKeysReachTheResolvedModel) {
 
 TEST(Parameters, EveryKeyAcceptsItsOwnValue) {
   const std::string s = write_scenario("roundtrip", "duration=\"1\"", "");
-  RunRequest req;
-  req.scenario_path = s;
-  Diagnostics d;
-  auto run = prepare_run(req, d);
-  ASSERT_TRUE(run) << d.format();
-  ParameterTable table(run->model, run->scenario);
+  RunSetup run = prepare(s, {});
+  Model model = *run.model;
+  ParameterTable table(model, run.scenario);
   EXPECT_GT(table.all().size(), 500u);
   for (const auto& p : table.all()) {
     const std::string v = p.get();
@@ -167,19 +174,19 @@ TEST(Parameters, PrecedenceModelScenarioCommandLine) {
       "precedence", "duration=\"1\" substep=\"0.002\" solver=\"velocity_integration\"",
       "  <set key=\"joint.knee_l.damping\" value=\"7\"/>\n"
       "  <set key=\"joint.*.stiffness\" value=\"11\"/>\n");
-  const PreparedRun model_only = prepare(write_scenario("precedence0", "duration=\"1\"", ""), {});
-  EXPECT_EQ(joint(model_only.model, "knee_l").damping, 0.5);
+  const RunSetup model_only = prepare(write_scenario("precedence0", "duration=\"1\"", ""), {});
+  EXPECT_EQ(joint(*model_only.model, "knee_l").damping, 0.5);
   EXPECT_EQ(model_only.substep, 0.001);
   EXPECT_FALSE(model_only.scenario.solver);
-  const PreparedRun scen = prepare(s, {});
-  EXPECT_EQ(joint(scen.model, "knee_l").damping, 7);
-  EXPECT_EQ(joint(scen.model, "hip_r").stiffness, 11);
+  const RunSetup scen = prepare(s, {});
+  EXPECT_EQ(joint(*scen.model, "knee_l").damping, 7);
+  EXPECT_EQ(joint(*scen.model, "hip_r").stiffness, 11);
   EXPECT_EQ(scen.substep, 0.002);
   EXPECT_EQ(*scen.muscle_options.solver, SolverKind::velocity_integration);
-  const PreparedRun cli =
+  const RunSetup cli =
       prepare(s, {"joint.knee_l.damping=9", "substep=0.0005", "solver=newton_raphson"});
-  EXPECT_EQ(joint(cli.model, "knee_l").damping, 9);
-  EXPECT_EQ(joint(cli.model, "hip_r").stiffness, 11);
+  EXPECT_EQ(joint(*cli.model, "knee_l").damping, 9);
+  EXPECT_EQ(joint(*cli.model, "hip_r").stiffness, 11);
   EXPECT_EQ(cli.substep, 0.0005);
   EXPECT_EQ(*cli.muscle_options.solver, SolverKind::newton_raphson);
 }
@@ -198,7 +205,7 @@ TEST(Parameters, BadKeysAndValues) {
             "--set: error: key 'joint.*.stifness' matches no key\n");
   EXPECT_EQ(prepare_error(s, {"duration"}), "--set: error: expected key=value, got 'duration'\n");
   EXPECT_EQ(prepare_error(s, {"duration=-1"}),
-            "--set: error: key 'duration': duration must be > 0 s, got -1\n");
+            "--set: error: key 'duration': must be > 0, got -1\n");
   EXPECT_EQ(prepare_error(s, {"substep=abc"}),
             "--set: error: key 'substep': not a number: 'abc'\n");
   EXPECT_EQ(prepare_error(s, {"solver=rk4"}),
@@ -214,11 +221,11 @@ TEST(Parameters, BadKeysAndValues) {
             "\"still\", this scenario's motion is sines\n");
   EXPECT_EQ(prepare_error(s, {"joint.knee_l.locked=maybe"}),
             "--set: error: key 'joint.knee_l.locked': must be true or false, got 'maybe'\n");
-  // A model value the model's own checks refuse: reported at the model file's line.
-  const std::string e = prepare_error(s, {"joint.knee_l.flex.lo=200"});
-  EXPECT_NE(e.find("deleva_male.xml:"), std::string::npos) << e;
-  EXPECT_NE(e.find(": error: joint 'knee_l': limit 'flex' has lo 200 > hi"), std::string::npos)
-      << e;
+  // A model the overrides made that the model's own checks refuse: blamed on the
+  // overrides, not on a line of the model file.
+  EXPECT_EQ(prepare_error(s, {"joint.knee_l.flex.lo=200"}),
+            "--set: error: the model after the overrides: joint 'knee_l': limit 'flex' has lo "
+            "200 > hi 180\n");
   // Scenario <set> problems carry the scenario line.
   const std::string s2 = write_scenario("badset", "duration=\"1\"",
                                         "  <set key=\"joint.knee_l.stiffnes\" value=\"1\"/>\n");

@@ -11,11 +11,11 @@
 #include "vibwalk/sim/channels.hpp"
 #include "vibwalk/sim/muscle_set.hpp"
 
-namespace vibwalk::runner {
+namespace vibwalk {
 
-class RunChannels {
+class RecordChannels {
  public:
-  explicit RunChannels(const Model& model);
+  explicit RecordChannels(const Model& model);
   /// Every channel, time first.
   const std::vector<Channel>& all() const { return all_; }
   /// Keeps time and the channels matching any of `include` and none of `exclude`.
@@ -34,4 +34,4 @@ class RunChannels {
   std::vector<double> full_, state_row_;
 };
 
-}  // namespace vibwalk::runner
+}  // namespace vibwalk

@@ -5,7 +5,7 @@
 
 #include "xml_reader.hpp"
 
-namespace vibwalk::runner {
+namespace vibwalk::setup {
 
 namespace {
 
@@ -77,4 +77,4 @@ std::optional<CsvTable> read_csv_table(const std::string& path, std::string* err
   return parse_csv_table(s.str(), path, error);
 }
 
-}  // namespace vibwalk::runner
+}  // namespace vibwalk::setup

@@ -1,8 +1,8 @@
-// The default model for the runner tests that link the model layer (scenario, controller).
+// The default model for the tests that link the model layer (scenario, controller).
 #pragma once
 
 #include "model_files.hpp"
-#include "runner_fixture.hpp"
+#include "scenario_files.hpp"
 
 namespace vibwalk::test {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace vibwalk::runner {
+namespace vibwalk::setup {
 
 struct CsvTable {
   std::vector<std::string> names;            ///< header, first is the time column
@@ -18,4 +18,4 @@ std::optional<CsvTable> read_csv_table(const std::string& path, std::string* err
 std::optional<CsvTable> parse_csv_table(const std::string& text, const std::string& path,
                                         std::string* error);
 
-}  // namespace vibwalk::runner
+}  // namespace vibwalk::setup

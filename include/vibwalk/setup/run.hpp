@@ -1,0 +1,82 @@
+// A live run built from a RunSetup: the Simulation, the muscles, the excitation schedules,
+// the posture controller, the recorded channels and the sample observers (the study's
+// measures first, then whatever the front end attaches: channel files, a recorder).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "vibwalk/setup/run_setup.hpp"
+#include "vibwalk/sim/actuator.hpp"
+#include "vibwalk/sim/control/pd_posture.hpp"
+#include "vibwalk/sim/control/reflex.hpp"
+#include "vibwalk/sim/excitation.hpp"
+#include "vibwalk/sim/measures/standing_measures.hpp"
+#include "vibwalk/sim/muscle_set.hpp"
+#include "vibwalk/sim/record_channels.hpp"
+#include "vibwalk/sim/sample_observer.hpp"
+#include "vibwalk/sim/simulation.hpp"
+
+namespace vibwalk::setup {
+
+/// Thrown when the body or the controller cannot be built; what() is the whole message
+/// ("path: error: the body cannot be built: ..." or "path:line: error: <controller>: ...").
+class BuildError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Run {
+ public:
+  /// Builds the body, the muscles, the schedules and the controller. Throws BuildError.
+  /// `extra` actuators run first in every substep (the window's drag spring).
+  explicit Run(std::shared_ptr<const RunSetup> setup, std::vector<Actuator*> extra = {});
+  ~Run();
+  Run(const Run&) = delete;
+  Run& operator=(const Run&) = delete;
+
+  const RunSetup& setup() const { return *setup_; }
+  std::shared_ptr<const RunSetup> setup_ptr() const { return setup_; }
+  Simulation& simulation() { return *sim_; }
+  const Simulation& simulation() const { return *sim_; }
+  MuscleSet& muscles() { return *muscles_; }
+  const MuscleSet& muscles() const { return *muscles_; }
+  ExcitationController& excitations() { return *excitation_; }
+  const PdPostureController* pd() const { return pd_.get(); }
+  const ReflexController* reflex() const { return reflex_.get(); }
+  const RecordChannels& channels() const { return channels_; }
+  /// The study's measures (nullptr when the setup has none).
+  const measures::StandingMeasures* measures() const;
+
+  /// Attached observers get every recorded sample from then on (not owned).
+  void add_observer(SampleObserver* observer);
+  void remove_observer(SampleObserver* observer);
+  /// Records the current state now (the t = 0 row): every observer gets it.
+  void record();
+  /// One substep; records a sample every record_every substeps. False once the guard
+  /// stopped the run (nothing recorded then).
+  bool step();
+  /// The selected channels' values now (time first).
+  const std::vector<double>& current_row();
+  /// A setup that differs from this run's in its platform motion only (the window's
+  /// panel): the new motion applies from the current time, without a restart.
+  void change_platform(std::shared_ptr<const RunSetup> setup);
+  /// True when the run has done its setup's total_steps.
+  bool finished() const { return sim_->steps() >= setup_->total_steps; }
+
+ private:
+  class MeasuresObserver;
+  std::shared_ptr<const RunSetup> setup_;
+  std::unique_ptr<Simulation> sim_;
+  std::unique_ptr<MuscleSet> muscles_;
+  std::unique_ptr<ExcitationController> excitation_;
+  std::unique_ptr<PdPostureController> pd_;
+  std::unique_ptr<ReflexController> reflex_;
+  RecordChannels channels_;
+  std::unique_ptr<MeasuresObserver> measures_;
+  std::vector<SampleObserver*> observers_;
+  std::vector<double> row_;
+};
+
+}  // namespace vibwalk::setup

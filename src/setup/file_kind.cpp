@@ -1,0 +1,27 @@
+#include "vibwalk/setup/file_kind.hpp"
+
+#include <fstream>
+#include <iterator>
+
+namespace vibwalk::setup {
+
+bool is_scenario_file(const std::string& path) {
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // The root element's name: skip the declaration, comments (which may hold '<') and
+  // other <! ... > or <? ... ?> parts before it.
+  size_t at = 0;
+  while ((at = text.find('<', at)) != std::string::npos) {
+    if (text.compare(at, 4, "<!--") == 0) {
+      at = text.find("-->", at + 4);
+      if (at == std::string::npos) return false;
+      continue;
+    }
+    const char c = at + 1 < text.size() ? text[at + 1] : 0;
+    if (c != '?' && c != '!') return text.compare(at + 1, 16, "vibwalk_scenario") == 0;
+    ++at;
+  }
+  return false;
+}
+
+}  // namespace vibwalk::setup

@@ -1,0 +1,272 @@
+// The one table of keys (include/vibwalk/setup/key_specs.hpp). Ranges of the model's keys
+// are the model file's own check (src/model/check.cpp); a test holds the two together.
+#include "vibwalk/setup/key_specs.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "xml_reader.hpp"
+
+namespace vibwalk::setup {
+
+namespace {
+
+using R = ValueRange;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+R whole_at_least(double lo) {
+  R r = R::at_least(lo);
+  r.whole = true;
+  return r;
+}
+
+KeySpec num(std::string pattern, std::string unit, R range, std::string def, std::string doc) {
+  return {std::move(pattern), std::move(unit), range, "", std::move(def), std::move(doc), false};
+}
+KeySpec word(std::string pattern, std::string values, std::string def, std::string doc) {
+  return {std::move(pattern), "",   R::any(), std::move(values), std::move(def),
+          std::move(doc),     false};
+}
+KeySpec model(KeySpec k) {
+  k.model_value = true;
+  return k;
+}
+
+std::vector<KeySpec> make_specs() {
+  const R any = R::any(), pos = R::above(0), nonneg = R::at_least(0), unit = R::closed(0, 1);
+  const std::string gain_doc = "a PD gain of the posture controller's torque law";
+  const std::string file = "the model file's";
+  return {
+      // --- the run ---
+      num("duration", "s", pos, "required", "simulated time: round(duration / substep) substeps"),
+      num("substep", "s", {0, 0.1, true, false}, "the model's simulation.substep",
+          "fixed step of the pipeline"),
+      word("solver", "newton_raphson | velocity_integration", "each muscle's own",
+           "every muscle's fibre solver"),
+      model(word("activation.integrator", "exact | forward_euler", file,
+                 "activation update (forward_euler: the thesis' eq. 20)")),
+      word("root", "free | held", "free", "held: root.segment is held in space"),
+      word("root.segment", "a segment name", "the model's root",
+           "the segment held in space (sets root=held)"),
+      word("controller", "none | pd_posture | reflex", "none", "the posture controller"),
+      num("record.rate", "Hz", pos, "100", "recorded samples per second (plus t = 0)"),
+      word("record.channels", "glob patterns", "*", "the channels recorded (time is first)"),
+      word("record.exclude", "glob patterns", "(none)", "channels left out"),
+      num("snapshots.times", "s", nonneg, "the scenario's",
+          "PNG snapshot times, space-separated; empty: none"),
+      num("platform.amplitude", "m", any, "0", "the sine's amplitude (still becomes sine)"),
+      num("platform.frequency", "Hz", nonneg, "0", "the sine's frequency"),
+      num("platform.phase", "deg", any, "0", "the sine's phase"),
+      word("platform.motion", "still | sine | sines | csv | none", "still",
+           "the platform's mediolateral motion"),
+      word("platform.file", "a CSV file time,z [s, m]", "(none)",
+           "motion csv from this file (sets platform.motion=csv)"),
+      num("platform.roll.amplitude", "deg", any, "0", "roll about +X: one sine's amplitude"),
+      num("platform.roll.frequency", "Hz", nonneg, "0", "the roll sine's frequency"),
+      num("platform.roll.phase", "deg", any, "0", "the roll sine's phase"),
+      num("guard.max_speed", "m/s", pos, "50", "divergence guard: a segment's speed"),
+      num("guard.max_angular_speed", "rad/s", pos, "500",
+          "divergence guard: a segment's angular speed"),
+      num("guard.max_limit_excess", "deg", pos, "20", "divergence guard: a joint beyond its limit"),
+      num("initial.<JOINT>.<COORD>", "deg", any, "0", "the coordinate's initial angle"),
+      num("excitation.<MUSCLE>", "-", unit, "the scenario's schedule",
+          "a constant excitation (replaces the muscle's schedule)"),
+      // --- the posture controller ---
+      word("controller.law", "explicit_pd | implicit_damping | implicit_pd", "implicit_damping",
+           "the PD torque law"),
+      word("controller.mobility", "model | simulation", "model",
+           "the implicit laws' inverse effective inertias"),
+      num("controller.kp_scale", "-", nonneg, "1", "multiplies every kp and the balance kp"),
+      num("controller.kd_scale", "-", nonneg, "1", "multiplies every kd and the balance kd"),
+      num("controller.balance.kp_x", "N m/m", nonneg, "pd_default_params()",
+          "ankle balance on the COM's forward offset"),
+      num("controller.balance.kd_x", "N m s/m", nonneg, "pd_default_params()",
+          "ankle balance on the COM's forward velocity"),
+      num("controller.balance.kp_z", "N m/m", nonneg, "pd_default_params()",
+          "ankle balance on the COM's lateral offset"),
+      num("controller.balance.kd_z", "N m s/m", nonneg, "pd_default_params()",
+          "ankle balance on the COM's lateral velocity"),
+      num("controller.kind.<KIND>.kp", "N m/rad", nonneg, "pd_default_params()", gain_doc),
+      num("controller.kind.<KIND>.kd", "N m s/rad", nonneg, "pd_default_params()", gain_doc),
+      num("controller.joint.<JOINT>.kp", "N m/rad", nonneg, "the kind's", gain_doc),
+      num("controller.joint.<JOINT>.kd", "N m s/rad", nonneg, "the kind's", gain_doc),
+      num("controller.coordinate.<JOINT>.<COORD>.kp", "N m/rad", nonneg, "the joint's", gain_doc),
+      num("controller.coordinate.<JOINT>.<COORD>.kd", "N m s/rad", nonneg, "the joint's", gain_doc),
+      // --- the muscle reflexes (kind reflex; defaults: reflex_default_params()) ---
+      num("controller.reflex.sol_ta_gain", "-", any, "reflex_default_params()",
+          "SOL's force inhibits TA on the same side"),
+      num("controller.reflex.lean.kp", "1/rad", any, "reflex_default_params()",
+          "trunk-lean PD on GLU, HAM and HFL"),
+      num("controller.reflex.lean.kd", "s/rad", any, "reflex_default_params()",
+          "trunk-lean PD, rate gain"),
+      num("controller.reflex.lean.ref_deg", "deg", any, "reflex_default_params()",
+          "trunk-lean reference (or start)"),
+      num("controller.reflex.lean.delay", "s", nonneg, "reflex_default_params()",
+          "trunk-lean loop delay"),
+      num("controller.reflex.roll.kp", "1/rad", any, "reflex_default_params()",
+          "pelvis-roll PD on HAB and HAD"),
+      num("controller.reflex.roll.kd", "s/rad", any, "reflex_default_params()",
+          "pelvis-roll PD, rate gain"),
+      num("controller.reflex.roll.ref_deg", "deg", any, "reflex_default_params()",
+          "pelvis-roll reference (or start)"),
+      num("controller.reflex.com_balance.kp", "1/m", any, "reflex_default_params()",
+          "COM balance loop on SOL and TA"),
+      num("controller.reflex.com_balance.kd", "s/m", any, "reflex_default_params()",
+          "COM balance loop, velocity gain"),
+      num("controller.reflex.com_balance.delay", "s", nonneg, "reflex_default_params()",
+          "COM balance loop delay"),
+      num("controller.reflex.com_balance.inhibition", "-", unit, "reflex_default_params()",
+          "COM loop's inhibition of the stretch reflexes"),
+      num("controller.reflex.frontal_balance.kp", "1/m", any, "reflex_default_params()",
+          "frontal COM loop on HAB and HAD"),
+      num("controller.reflex.frontal_balance.kd", "s/m", any, "reflex_default_params()",
+          "frontal COM loop, velocity gain"),
+      num("controller.reflex.frontal_balance.delay", "s", nonneg, "reflex_default_params()",
+          "frontal COM loop delay"),
+      num("controller.reflex.frontal_balance.had_share", "-", unit, "reflex_default_params()",
+          "HAD's share of the frontal loops"),
+      num("controller.reflex.<TYPE>.prestim", "-", any, "reflex_default_params()",
+          "a muscle type's constant stimulation"),
+      num("controller.reflex.<TYPE>.force_gain", "-", any, "reflex_default_params()",
+          "positive force feedback gain"),
+      num("controller.reflex.<TYPE>.length_gain", "-", any, "reflex_default_params()",
+          "stretch reflex gain"),
+      num("controller.reflex.<TYPE>.length_offset", "l_opt", any, "reflex_default_params()",
+          "stretch reflex threshold (or start)"),
+      num("controller.reflex.<TYPE>.velocity_gain", "s", nonneg, "reflex_default_params()",
+          "stretch velocity gain"),
+      num("controller.reflex.<TYPE>.delay", "s", nonneg, "reflex_default_params()",
+          "the reflex loop's delay"),
+      // --- the model (the model file's values; a change re-resolves the model) ---
+      model(num("subject.height", "m", pos, file, "the subject's height (rescales lengths)")),
+      model(num("subject.mass", "kg", pos, file, "the subject's mass (rescales masses)")),
+      model(
+          num("subject.reference_height", "m", pos, file, "the height the file's values are for")),
+      model(num("subject.reference_mass", "kg", pos, file, "the mass the file's values are for")),
+      model(num("scale.length", "-", pos, file, "multiplies every length")),
+      model(num("scale.mass", "-", pos, file, "multiplies every mass")),
+      model(num("constants.w", "-", pos, file, "force-length width (Geyer & Herr)")),
+      model(num("constants.c", "-", R::below(0), file, "force-length shape: ln(0.05)")),
+      model(num("constants.N", "-", R::above(1), file, "eccentric force enhancement")),
+      model(num("constants.K", "-", pos, file, "force-velocity curvature")),
+      model(num("constants.eps_ref", "-", pos, file, "tendon reference strain")),
+      model(num("constants.tau_act", "s", pos, file, "activation time constant")),
+      model(num("constants.fl_exponent", "-", pos, file, "force-length exponent")),
+      model(num("constants.a_min", "-", {0, 1, false, true}, file, "lowest activation")),
+      model(num("constants.neural_delay", "s", nonneg, file, "excitation delay")),
+      model(num("constants.solver_tolerance", "-", pos, file, "fibre solver tolerance")),
+      model(num("constants.solver_max_iterations", "-", whole_at_least(1), file,
+                "fibre solver iterations")),
+      model(num("segment.<SEGMENT>.length", "m", pos, file, "a capsule segment's length")),
+      model(num("segment.<SEGMENT>.mass_fraction", "-", unit, file, "share of the body mass")),
+      model(num("segment.<SEGMENT>.com", "-", unit, file, "COM along the length, from proximal")),
+      model(num("segment.<SEGMENT>.radius", "m", pos, file, "capsule or sphere radius")),
+      model(num("joint.<JOINT>.stiffness", "N m/rad", nonneg, file, "passive stiffness")),
+      model(num("joint.<JOINT>.damping", "N m s/rad", nonneg, file, "passive damping")),
+      model(word("joint.<JOINT>.locked", "true | false", file, "the joint is welded")),
+      model(num("joint.<JOINT>.<COORD>.lo", "deg", any, file, "lower limit")),
+      model(num("joint.<JOINT>.<COORD>.hi", "deg", any, file, "upper limit")),
+      model(num("joint.<JOINT>.<COORD>.rest", "deg", any, file, "passive rest angle")),
+      model(num("muscle.<MUSCLE>.f_max", "N", pos, file, "maximum isometric force")),
+      model(num("muscle.<MUSCLE>.l_opt", "m", pos, file, "optimal fibre length")),
+      model(num("muscle.<MUSCLE>.v_max", "l_opt/s", pos, file, "maximum shortening velocity")),
+      model(num("muscle.<MUSCLE>.l_slack", "m", pos, file, "tendon slack length (or geometry)")),
+      model(word("muscle.<MUSCLE>.solver", "newton_raphson | velocity_integration", file,
+                 "the muscle's own fibre solver")),
+      model(word("muscle.<MUSCLE>.path", "points | joint_angle", file,
+                 "path kind (muscles that carry both)")),
+      model(num("muscle.<MUSCLE>.point.<I>.at", "m", any, file,
+                "path point I, \"x y z\" in its segment's frame")),
+      model(num("platform.friction", "-", nonneg, file, "foot-platform friction coefficient")),
+      model(num("platform.restitution", "-", unit, file, "foot-platform restitution")),
+      model(num("platform.contact_stiffness", "N/m", nonneg, file, "contact stiffness (0: rigid)")),
+      model(num("platform.contact_damping", "N s/m", nonneg, file, "contact damping")),
+      model(num("platform.size.x", "m", pos, file, "platform box size forward")),
+      model(num("platform.size.y", "m", pos, file, "platform box thickness")),
+      model(num("platform.size.z", "m", pos, file, "platform box size lateral")),
+      model(num("simulation.gravity", "m/s^2", nonneg, file, "gravity's magnitude")),
+      model(word("simulation.leg_self_collision", "true | false", file,
+                 "the legs collide with each other")),
+  };
+}
+
+std::string fmt(double v) {
+  return xml::format_number(v);
+}
+
+}  // namespace
+
+bool ValueRange::contains(double v) const {
+  if (std::isnan(v)) return false;
+  if (whole && std::floor(v) != v) return false;
+  const bool lo_ok = lo_open ? v > lo : v >= lo;
+  const bool hi_ok = hi_open ? v < hi : v <= hi;
+  return lo_ok && hi_ok;
+}
+
+std::string ValueRange::text() const {
+  const bool has_lo = lo > -kInf, has_hi = hi < kInf;
+  std::string t;
+  if (has_lo && has_hi)
+    t = "in " + std::string(lo_open ? "(" : "[") + fmt(lo) + ", " + fmt(hi) + (hi_open ? ")" : "]");
+  else if (has_lo)
+    t = (lo_open ? "> " : ">= ") + fmt(lo);
+  else if (has_hi)
+    t = (hi_open ? "< " : "<= ") + fmt(hi);
+  else
+    t = "any";
+  return whole ? "a whole number " + t : t;
+}
+
+std::string ValueRange::problem(double v) const {
+  if (contains(v)) return "";
+  return "must be " + text() + ", got " + fmt(v);
+}
+
+const std::vector<KeySpec>& key_specs() {
+  static const std::vector<KeySpec> specs = make_specs();
+  return specs;
+}
+
+const KeySpec& key_spec(const std::string& pattern) {
+  for (const KeySpec& k : key_specs())
+    if (k.pattern == pattern) return k;
+  throw std::logic_error("no key spec for '" + pattern + "'");
+}
+
+std::string key_table_markdown() {
+  std::string out;
+  bool model_part = false;
+  auto header = [&out](const char* title) {
+    out += std::string(title) +
+           "\n\n| key | unit | values | default | meaning |\n|---|---|---|---|---|\n";
+  };
+  header("Scenario keys (the run, its controller, platform, recording):");
+  for (const KeySpec& k : key_specs()) {
+    if (k.model_value && !model_part && k.pattern.rfind("subject.", 0) == 0) {
+      out += "\n";
+      header("Model keys (a change re-resolves the model, as editing the model file would):");
+      model_part = true;
+    }
+    std::string values = k.range.text();
+    if (!k.values.empty()) {  // words: `a` \| `b`; a description as it is
+      values.clear();
+      std::string w;
+      for (size_t i = 0; i <= k.values.size(); ++i) {
+        if (i < k.values.size() && k.values.compare(i, 3, " | ") != 0) {
+          w += k.values[i];
+          continue;
+        }
+        values += (values.empty() ? "" : " \\| ") +
+                  (w.find(' ') == std::string::npos ? "`" + w + "`" : w);
+        w.clear();
+        i += 2;
+      }
+    }
+    out += "| `" + k.pattern + "` | " + (k.unit.empty() ? "" : k.unit) + " | " + values + " | " +
+           k.default_text + " | " + k.doc + " |\n";
+  }
+  return out;
+}
+
+}  // namespace vibwalk::setup

@@ -1,0 +1,96 @@
+#include "vibwalk/setup/run.hpp"
+
+#include <algorithm>
+
+namespace vibwalk::setup {
+
+/// Feeds the study's measures every recorded sample.
+class Run::MeasuresObserver : public SampleObserver {
+ public:
+  MeasuresObserver(const Model& model, const measures::MeasureOptions& options)
+      : measures_(model, options) {}
+  void on_sample(const Sample& s) override {
+    activations_.resize(s.muscles.size());
+    for (size_t i = 0; i < s.muscles.size(); ++i) activations_[i] = s.muscles[i].update.activation;
+    measures_.add(s.state, activations_);
+  }
+  const measures::StandingMeasures& measures() const { return measures_; }
+
+ private:
+  measures::StandingMeasures measures_;
+  std::vector<double> activations_;
+};
+
+Run::Run(std::shared_ptr<const RunSetup> setup, std::vector<Actuator*> extra)
+    : setup_(std::move(setup)), channels_(*setup_->model) {
+  const RunSetup& s = *setup_;
+  try {
+    sim_ = std::make_unique<Simulation>(s.model, s.options);
+  } catch (const std::exception& e) {
+    throw BuildError(s.model->source_path + ": error: the body cannot be built: " + e.what());
+  }
+  muscles_ = std::make_unique<MuscleSet>(s.model, s.muscle_options);
+  excitation_ = std::make_unique<ExcitationController>(*muscles_, s.schedules);
+  auto mobility = [this, &s] {
+    return s.simulation_mobility ? simulation_mobility(*sim_) : model_mobility(*s.model);
+  };
+  try {
+    if (s.controller == ControllerKind::pd_posture)
+      pd_ = std::make_unique<PdPostureController>(*s.model, s.pd, nullptr, mobility());
+    else if (s.controller == ControllerKind::reflex)
+      reflex_ = std::make_unique<ReflexController>(*s.model, s.reflex, muscles_.get(), mobility());
+  } catch (const std::invalid_argument& e) {
+    throw BuildError(s.scenario.path + ":" + std::to_string(s.scenario.controller_line) +
+                     ": error: <controller>: " + e.what());
+  }
+  // Order of every substep: the front end's actuators, the schedules, the controller
+  // (the reflexes set excitations over the schedules'), then the muscles.
+  for (Actuator* a : extra) sim_->add_actuator(a);
+  sim_->add_actuator(excitation_.get());
+  if (pd_) sim_->add_actuator(pd_.get());
+  if (reflex_) sim_->add_actuator(reflex_.get());
+  sim_->add_actuator(muscles_.get());
+  muscles_->initialise(sim_->state());
+  channels_.select(s.record_channels, s.record_exclude);
+  if (s.measures) {
+    measures_ = std::make_unique<MeasuresObserver>(*s.model, s.measure_options);
+    observers_.push_back(measures_.get());
+  }
+}
+
+Run::~Run() = default;
+
+const measures::StandingMeasures* Run::measures() const {
+  return measures_ ? &measures_->measures() : nullptr;
+}
+
+void Run::add_observer(SampleObserver* observer) {
+  observers_.push_back(observer);
+}
+
+void Run::remove_observer(SampleObserver* observer) {
+  observers_.erase(std::remove(observers_.begin(), observers_.end(), observer), observers_.end());
+}
+
+const std::vector<double>& Run::current_row() {
+  channels_.fill(sim_->state(), muscles_->records(), row_);
+  return row_;
+}
+
+void Run::record() {
+  const Sample s{sim_->steps(), sim_->state(), muscles_->records(), current_row()};
+  for (SampleObserver* o : observers_) o->on_sample(s);
+}
+
+void Run::change_platform(std::shared_ptr<const RunSetup> setup) {
+  sim_->set_platform_motion(setup->options.platform);
+  setup_ = std::move(setup);
+}
+
+bool Run::step() {
+  if (!sim_->step()) return false;
+  if (sim_->steps() % setup_->record_every == 0) record();
+  return true;
+}
+
+}  // namespace vibwalk::setup

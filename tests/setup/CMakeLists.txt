@@ -1,0 +1,7 @@
+vibwalk_add_test(setup_tests
+  test_scenario.cpp
+  test_parameters.cpp
+  test_controller_spec.cpp
+  test_key_table.cpp
+)
+target_link_libraries(setup_tests PRIVATE vibwalk_setup)
