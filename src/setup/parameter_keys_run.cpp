@@ -177,7 +177,9 @@ void add_run_keys(Adder& add, Model& m, Scenario& s) {
         if (t.empty()) {  // no file: fine unless the motion is csv
           return s.platform.kind == PlatformKind::csv ? "motion csv needs a file name" : "";
         }
-        s.platform.file = t;  // read (and checked) when the run is compiled
+        std::string error;
+        if (!PlatformMotion::from_csv(t, &error)) return error;
+        s.platform.file = t;
         s.platform.kind = PlatformKind::csv;
         return "";
       });

@@ -53,8 +53,8 @@ TEST_P(EveryScenario, RunnerAndWindowWriteTheSameChannels) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, EveryScenario, ::testing::ValuesIn(shipped_scenarios()),
-                         [](const auto& info) {
-                           return std::filesystem::path(info.param).stem().string();
+                         [](const auto& test_info) {
+                           return std::filesystem::path(test_info.param).stem().string();
                          });
 
 }  // namespace
