@@ -13,15 +13,19 @@ def load(path):
 
 
 a, b = load(sys.argv[1]), load(sys.argv[2])
-skip = {"amplitude_m", "frequency_Hz", "peak_platform_acc_m_s2", "complete", "fell", "fall_time_s"}
+skip = {"amplitude_m", "frequency_Hz", "peak_platform_acc_m_s2", "complete", "fell", "fall_time_s",
+        "slipped", "end"}
 worst = {}
 for key in a:
-    if key not in b or a[key]["complete"] != "1" or b[key]["complete"] != "1":
-        print(f"skipped {key}: not complete in both", file=sys.stderr)
+    if key not in b:
+        print(f"skipped {key}: not in both", file=sys.stderr)
         continue
     if a[key]["fell"] != "0" or b[key]["fell"] != "0":
         print(f"skipped {key}: fell (at {a[key]['fall_time_s']} s and {b[key]['fall_time_s']} s)",
               file=sys.stderr)
+        continue
+    if a[key]["complete"] != "1" or b[key]["complete"] != "1":
+        print(f"skipped {key}: not complete in both", file=sys.stderr)
         continue
     for col, va in a[key].items():
         if col in skip:

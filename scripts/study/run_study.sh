@@ -26,16 +26,14 @@ for c in reflex hab_had; do
 done
 # Each line is one independent shell command (its values shell-quoted): GNU parallel, xargs
 # or a Slurm array run the same file.
-# Progress: each case prints vibwalk-run's last line ("finished: ... -> OUT", or why it
-# stopped) as it ends.
+# Progress: each case prints vibwalk-run's last line ("finished: ... -> OUT", "fell: ...", or
+# why it stopped) as it ends (scripts/study/run_case.sh: a fall, exit 4, is a result).
 echo "run_study: $(cat "$out"/cases_*.txt | wc -l) cases on $(nproc) cores"
+case_sh="$root/scripts/study/run_case.sh"
 if command -v parallel >/dev/null 2>&1; then
-  cat "$out"/cases_*.txt |
-    parallel -j "$(nproc)" 'bash -o pipefail -c {}" 2>&1 | tail -n 1" || echo "case stopped: "{}'
+  cat "$out"/cases_*.txt | parallel -j "$(nproc)" bash "$case_sh" {}
 else
-  cat "$out"/cases_*.txt |
-    xargs -d '\n' -P "$(nproc)" -I{} bash -o pipefail -c \
-      '{} 2>&1 | tail -n 1 || echo "case stopped: {}"'
+  cat "$out"/cases_*.txt | xargs -d '\n' -P "$(nproc)" -I{} bash "$case_sh" {}
 fi
 python3 "$py" collect "$out/h1ms" > "$docs/summary.csv"
 python3 "$py" collect "$out/h05ms" > "$docs/summary_half_substep.csv"

@@ -19,6 +19,8 @@ for r in rows:
         continue
     key = (r["amplitude_m"], r["frequency_Hz"])
     case = f"{float(key[0]) * 1000:g} mm, {float(key[1]):g} Hz"
+    if r.get("slipped") == "1":  # a foot slid > 5 mm while loaded (measures.slipped)
+        case += ", slipped"
     b = base.get(key)
     if r["complete"] != "1" or r["fell"] == "1" or not b:
         what = "fell" if r["fell"] == "1" else "stopped by the guard"

@@ -147,7 +147,11 @@ COLUMNS = ["amplitude_m", "frequency_Hz", "peak_platform_acc_m_s2", "complete", 
            "com_excursion_m", "mos_min_m", "grf_L_y_mean_N", "grf_R_y_mean_N",
            "grf_L_z_rms_N", "grf_R_z_rms_N",
            "cop_L_z_std_m", "cop_R_z_std_m", "activation_rms_mean",
-           "apparent_mass_kg", "apparent_mass_normalized", "apparent_mass_phase_deg"]
+           "apparent_mass_kg", "apparent_mass_normalized", "apparent_mass_phase_deg",
+           "end", "slipped", "slip_L_max_m", "slip_R_max_m", "unloaded_L_s", "unloaded_R_s",
+           "sacrum_H_at_f", "sacrum_H_phase_deg", "sacrum_coherence_at_f",
+           "head_H_at_f", "head_H_phase_deg", "head_coherence_at_f",
+           "frontal_fn_Hz", "frontal_zeta"]
 
 
 def row_of(summary, a, f):
@@ -160,6 +164,17 @@ def row_of(summary, a, f):
     am = m.get("apparent_mass") or [{}]
     am = am[0]
     acts = list(m["activation_rms"].values())
+    feet = m["feet"]
+
+    def slip(side, key):  # issue 18's slip measures (NaN in summaries written before them)
+        v = feet[side].get(key)
+        return v["value"] if v else float("nan")
+
+    def at_drive(name, key):
+        b = seg[name].get("transfer_at_drive") or {}
+        return b.get(key, float("nan")) if b.get("frequency") else float("nan")
+    mode = m.get("frontal_mode") or {}
+    fitted = mode.get("fitted", False)
     return [a, f, a * (2 * math.pi * f) ** 2, int(summary["complete"]), int(m["fell"]),
             m["fall_time"]["value"],
             seg["sacrum"]["z_relative"]["std"], seg["spine"]["z_relative"]["std"],
@@ -174,7 +189,15 @@ def row_of(summary, a, f):
             sum(acts) / len(acts) if acts else 0.0,
             am.get("magnitude", {}).get("value", float("nan")),
             am.get("normalized", {}).get("value", float("nan")),
-            am.get("phase", {}).get("value", float("nan"))]
+            am.get("phase", {}).get("value", float("nan")),
+            summary.get("end", ""), int(m.get("slipped", False)),
+            slip("L", "slip_max"), slip("R", "slip_max"),
+            slip("L", "unloaded_time"), slip("R", "unloaded_time"),
+            at_drive("sacrum", "magnitude"), at_drive("sacrum", "phase_deg"),
+            at_drive("sacrum", "coherence"), at_drive("head", "magnitude"),
+            at_drive("head", "phase_deg"), at_drive("head", "coherence"),
+            mode["natural_frequency"]["value"] if fitted else float("nan"),
+            mode["damping_ratio"]["value"] if fitted else float("nan")]
 
 
 def fmt(row):

@@ -4,6 +4,7 @@ add_library(vibwalk_runner STATIC
   controller_spec.cpp
   csv_table.cpp
   excitation.cpp
+  fall_keys.cpp
   glob.cpp
   output_files.cpp
   parameters.cpp

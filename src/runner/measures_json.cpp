@@ -1,9 +1,38 @@
 #include "measures_json.hpp"
 
+#include <cmath>
+#include <complex>
+
 namespace vibwalk::runner {
 
 namespace {
 using J = nlohmann::ordered_json;
+
+J value(double v, const char* unit) {
+  return J{{"value", v}, {"unit", unit}};
+}
+
+double phase_deg(const std::complex<double>& h) {
+  return std::arg(h) * 180 / M_PI;
+}
+
+J transfer_bin(const measures::TransferBin& b) {
+  return J{{"frequency", b.frequency},
+           {"magnitude", std::abs(b.h)},
+           {"phase_deg", phase_deg(b.h)},
+           {"coherence", b.coherence}};
+}
+
+J transfer(const std::vector<measures::TransferBin>& bins) {
+  J f = J::array(), m = J::array(), p = J::array(), c = J::array();
+  for (const auto& b : bins) {
+    f.push_back(b.frequency);
+    m.push_back(std::abs(b.h));
+    p.push_back(phase_deg(b.h));
+    c.push_back(b.coherence);
+  }
+  return J{{"frequency", f}, {"magnitude", m}, {"phase_deg", p}, {"coherence", c}};
+}
 
 J signal(const measures::SignalSummary& s, const char* unit) {
   return J{{"unit", unit}, {"mean", s.mean}, {"rms", s.rms},  {"std", s.std},
@@ -21,11 +50,25 @@ nlohmann::ordered_json measures_json(const measures::StandingSummary& s) {
                 {"response.acceleration_ratio", "-"},
                 {"response.displacement_phase_deg", "deg"},
                 {"feet.contact_fraction", "-"},
+                {"transfer.frequency", "Hz"},
+                {"transfer.magnitude", "-"},
+                {"transfer.phase_deg", "deg"},
+                {"transfer.coherence", "-"},
                 {"activation_rms", "-"},
                 {"samples", "-"}};
   j["duration"] = {{"value", s.duration}, {"unit", "s"}};
   j["samples"] = s.samples;
   j["com_height"] = {{"value", s.com_height}, {"unit", "m"}};
+  j["pendulum_length"] = {{"value", s.pendulum_length}, {"unit", "m"}, {"from", s.pendulum_from}};
+  j["frame_acceleration_peak"] = value(s.frame_acceleration_peak, "g");
+  j["transfer"] = {
+      {"rate", value(s.transfer_rate, "Hz")},
+      {"segment",
+       value(s.transfer_rate > 0 ? static_cast<double>(s.transfer_segment) / s.transfer_rate : 0.0,
+             "s")},
+      {"segments", s.transfer_segments},
+      {"input", "platform_az"},
+      {"anti_alias", "4th-order Butterworth low-pass at 0.4 x rate on every substep"}};
   J segs = J::array();
   for (const auto& g : s.segments) {
     J resp = J::array();
@@ -39,7 +82,9 @@ nlohmann::ordered_json measures_json(const measures::StandingSummary& s) {
                     {"z_relative", signal(g.z_relative, "m")},
                     {"acc_z", signal(g.acc_z, "m/s^2")},
                     {"transmissibility", g.transmissibility},
-                    {"response", resp}});
+                    {"response", resp},
+                    {"transfer", transfer(g.transfer)},
+                    {"transfer_at_drive", transfer_bin(g.transfer_at_drive)}});
   }
   j["segments"] = segs;
   j["platform_z"] = signal(s.platform_z, "m");
@@ -52,11 +97,14 @@ nlohmann::ordered_json measures_json(const measures::StandingSummary& s) {
   const char* names[2] = {"L", "R"};
   for (int k = 0; k < 2; ++k) {
     const auto& f = s.feet[static_cast<size_t>(k)];
-    feet[names[k]] = {{"grf_x", signal(f.grf_x, "N")}, {"grf_y", signal(f.grf_y, "N")},
-                      {"grf_z", signal(f.grf_z, "N")}, {"cop_x", signal(f.cop_x, "m")},
-                      {"cop_z", signal(f.cop_z, "m")}, {"contact_fraction", f.contact_fraction}};
+    feet[names[k]] = {
+        {"grf_x", signal(f.grf_x, "N")},      {"grf_y", signal(f.grf_y, "N")},
+        {"grf_z", signal(f.grf_z, "N")},      {"cop_x", signal(f.cop_x, "m")},
+        {"cop_z", signal(f.cop_z, "m")},      {"contact_fraction", f.contact_fraction},
+        {"slip_max", value(f.slip_max, "m")}, {"unloaded_time", value(f.unloaded_time, "s")}};
   }
   j["feet"] = feet;
+  j["slipped"] = s.slipped;
   J am = J::array();
   for (const auto& a : s.apparent_mass)
     am.push_back({{"frequency", {{"value", a.frequency}, {"unit", "Hz"}}},
@@ -64,6 +112,10 @@ nlohmann::ordered_json measures_json(const measures::StandingSummary& s) {
                   {"normalized", {{"value", a.normalized}, {"unit", "-"}}},
                   {"phase", {{"value", a.phase_deg}, {"unit", "deg"}}}});
   j["apparent_mass"] = am;
+  j["frontal_mode"] = {{"fitted", s.frontal_mode.fitted},
+                       {"natural_frequency", value(s.frontal_mode.natural_frequency, "Hz")},
+                       {"damping_ratio", value(s.frontal_mode.damping_ratio, "-")},
+                       {"model", "M/m = (k + i c w) / (k - m w^2 + i c w)"}};
   J act = J::object();
   for (size_t i = 0; i < s.muscle_names.size() && i < s.activation_rms.size(); ++i)
     act[s.muscle_names[i]] = s.activation_rms[i];

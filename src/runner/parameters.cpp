@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "fall_keys.hpp"
 #include "vibwalk/runner/glob.hpp"
 #include "xml_reader.hpp"
 
@@ -328,6 +329,7 @@ void ParameterTable::build() {
       number_into(s.guard.max_angular_speed, at_least(0, true)));
   add("guard.max_limit_excess", "deg", false, number_of(s.guard.max_limit_excess_deg),
       number_into(s.guard.max_limit_excess_deg, at_least(0, true)));
+  add_fall_keys(params_, s.fall);
   for (const Joint& j : m.joints) {
     if (j.dof() == 0) continue;
     for (const auto& c : j.coords) {

@@ -33,6 +33,8 @@ const char* to_string(RunEnd e) {
       return "diverged";
     case RunEnd::failed:
       return "failed";
+    case RunEnd::fell:
+      return "fell";
   }
   return "?";
 }
@@ -232,6 +234,10 @@ RunResult execute_run(PreparedRun& run, const RunRequest& request, const RunHook
   mo.start_time = std::min(1.0, 0.25 * run.scenario.duration);
   if (run.scenario.platform.kind == PlatformKind::sine && run.scenario.platform.sine.frequency > 0)
     mo.frequencies = {run.scenario.platform.sine.frequency};
+  mo.fall.com_ratio = run.scenario.fall.com_ratio;
+  mo.fall.contact_tolerance = run.scenario.fall.contact_tolerance;
+  mo.substep = run.substep;  // transfer functions: every substep, decimated to the record rate
+  mo.decimation = static_cast<int>(run.record_every);
   std::unique_ptr<measures::StandingMeasures> study;
   if (run.options.build_platform)
     study = std::make_unique<measures::StandingMeasures>(sim->model(), mo);
@@ -321,6 +327,7 @@ RunResult execute_run(PreparedRun& run, const RunRequest& request, const RunHook
   };
 
   Progress progress(hooks.progress, hooks.progress_is_terminal, run.scenario.duration);
+  if (study) study->add_substep(sim->state());
   sample();
   frames_due(0);
   for (long step = 1; step <= run.total_steps; ++step) {
@@ -341,9 +348,16 @@ RunResult execute_run(PreparedRun& run, const RunRequest& request, const RunHook
       r.message = "t = " + xml::format_number(sim->time()) + " s: " + e.what();
       break;
     }
+    if (study) study->add_substep(sim->state());
     if (step % run.record_every == 0) sample();
     frames_due(step);
     progress.update(sim->time());
+    if (study && study->fell() && run.scenario.fall.stop) {
+      r.end = RunEnd::fell;
+      r.message = "fell at t = " + xml::format_number(study->summary_fall_time()) +
+                  " s: " + study->fall_reason();
+      break;
+    }
   }
   r.wall = progress.wall();
   progress.clear();
@@ -385,9 +399,13 @@ RunResult execute_run(PreparedRun& run, const RunRequest& request, const RunHook
     case RunEnd::failed:
       r.exit_code = kExitFailed;
       break;
+    case RunEnd::fell:
+      r.exit_code = kExitFell;
+      break;
   }
   nlohmann::ordered_json measures_out;
   if (study) measures_out = measures_json(study->summary());
+  if (study && study->fell()) r.fall_time = study->summary_fall_time();
   SummaryInput in{run,           request,  r,       channels.selected(),
                   files.stats(), warnings, outputs, study ? &measures_out : nullptr};
   if (!write_file_atomically(dir + "/summary.json", summary_json(in), &error)) {

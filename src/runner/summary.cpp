@@ -23,6 +23,7 @@ std::string summary_json(const SummaryInput& in) {
   j["end"] = to_string(r.end);
   j["message"] = r.message;
   j["exit_code"] = r.exit_code;
+  j["fall_time"] = r.fall_time >= 0 ? json(r.fall_time) : json();
   j["scenario"] = run.scenario.name;
   j["steps"] = r.steps;
   j["rows"] = r.rows;

@@ -1,5 +1,8 @@
 vibwalk_add_test(measures_tests
   test_signal_stats.cpp
   test_balance.cpp
+  test_foot_slip.cpp
+  test_transfer_function.cpp
+  test_sdof_platform.cpp
 )
 target_link_libraries(measures_tests PRIVATE vibwalk_measures vibwalk_sim vibwalk_model)

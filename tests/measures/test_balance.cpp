@@ -174,8 +174,31 @@ TEST(StandingMeasures, AccumulatesASyntheticSway) {
   // +-0.19 - 0.5 A sin, and XcoM = -0.5 A sin - 0.5 A w cos / sqrt(g / l), so the right
   // margin is 0.19 + 0.5 A w k cos and the left 0.19 - 0.5 A w k cos, k = 1 / sqrt(g / l):
   // min over time 0.19 - 0.5 A w k (at t = 0 and 1 s).
-  const double k = 1 / std::sqrt(9.81 / r.com_height);
+  // Hof's l: the COM's height above the ankle joints' centres (issue 18).
+  const double k = 1 / std::sqrt(9.81 / r.pendulum_length);
   EXPECT_NEAR(r.margin_of_stability.min, 0.19 - 0.5 * A * w * k, 1e-9);
+}
+
+TEST(StandingMeasures, PendulumLengthIsTheComHeightAboveTheAnkles) {
+  const Model& m = deleva();
+  const BodyState s0 = standing_state(m);
+  // The ankle joint centres by hand: ankle_l/_r at child_position of foot_l/_r, both at the
+  // same height in the standing pose.
+  const Joint& ankle = m.joints[static_cast<size_t>(m.joint_index("ankle_l"))];
+  const double y_ankle =
+      s0.segments[static_cast<size_t>(ankle.child_index)].pose.point_W(ankle.child_position).y();
+  StandingMeasures meas(m);
+  meas.add(s0);
+  const StandingSummary r = meas.summary();
+  EXPECT_EQ(r.pendulum_from, "ankle");
+  EXPECT_NEAR(r.pendulum_length, s0.com_W.y() - y_ankle, 1e-12);
+  EXPECT_DOUBLE_EQ(r.com_height, s0.com_W.y());
+  MeasureOptions o;
+  o.pendulum_length = 0.9;
+  StandingMeasures given(m, o);
+  given.add(s0);
+  EXPECT_EQ(given.summary().pendulum_from, "option");
+  EXPECT_EQ(given.summary().pendulum_length, 0.9);
 }
 
 TEST(StandingMeasures, ApparentMassOfAForceLaggingThePlatform) {

@@ -2,6 +2,7 @@ vibwalk_add_test(runner_tests
   test_scenario.cpp
   test_parameters.cpp
   test_run.cpp
+  test_run_fall.cpp
   test_controller_spec.cpp
 )
 target_link_libraries(runner_tests PRIVATE vibwalk_runner nlohmann_json::nlohmann_json)

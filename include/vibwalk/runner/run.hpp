@@ -24,6 +24,7 @@ constexpr int kExitOk = 0;
 constexpr int kExitFailed = 1;         ///< outputs could not be written, or the run threw
 constexpr int kExitBadInput = 2;       ///< bad scenario, model, --set or arguments
 constexpr int kExitDiverged = 3;       ///< stopped by the divergence guard
+constexpr int kExitFell = 4;           ///< the body fell (fall.stop, the default)
 constexpr int kExitInterrupted = 130;  ///< SIGINT (128 + 2); SIGTERM gives 143
 
 struct RunRequest {
@@ -65,7 +66,7 @@ struct RunHooks {
   double stop_at = -1;
 };
 
-enum class RunEnd { finished, interrupted, diverged, failed };
+enum class RunEnd { finished, interrupted, diverged, failed, fell };
 const char* to_string(RunEnd e);
 
 /// Everything resolved before the run starts: nothing is written until this succeeded.
@@ -90,7 +91,8 @@ std::optional<PreparedRun> prepare_run(const RunRequest& request, Diagnostics& d
 struct RunResult {
   int exit_code = kExitOk;
   RunEnd end = RunEnd::finished;
-  std::string message;  ///< guard or failure message
+  std::string message;    ///< guard, fall or failure message
+  double fall_time = -1;  ///< [s] first sample that fell (measures), -1: none
   long steps = 0, rows = 0;
   double simulated = 0, wall = 0;
 };

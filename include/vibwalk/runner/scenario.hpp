@@ -129,6 +129,14 @@ struct RecordSpec {
   int line = 0;
 };
 
+/// The fall criterion and what a fall does (issue 18; --set keys fall.*; the test itself is
+/// measures::check_fall, docs/posture-control.md "Measures").
+struct FallSpec {
+  bool stop = true;                  ///< a fall ends the run (exit 4, end "fell")
+  double com_ratio = 0.7;            ///< fallen: COM below this fraction of its standing height
+  double contact_tolerance = 0.002;  ///< [m] a non-foot segment this close to the top touches
+};
+
 struct Scenario {
   std::string name;
   std::string path;        ///< the scenario file
@@ -155,6 +163,7 @@ struct Scenario {
   std::vector<double> snapshots;  ///< [s]
   int snapshots_line = 0;
   GuardBounds guard;
+  FallSpec fall;
   std::vector<ScenarioSet> sets;
   int simulation_line = 0;
 

@@ -3,6 +3,9 @@ add_library(vibwalk_measures STATIC
   signal_stats.cpp
   balance.cpp
   standing_measures.cpp
+  foot_slip.cpp
+  transfer_function.cpp
+  frontal_mode.cpp
 )
 target_include_directories(vibwalk_measures PUBLIC "${PROJECT_SOURCE_DIR}/include")
 target_link_libraries(vibwalk_measures PUBLIC vibwalk_sim PRIVATE vibwalk_warnings)

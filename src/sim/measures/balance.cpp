@@ -65,6 +65,20 @@ double segment_clearance(const Model& model, const BodyState& state, int segment
   return std::min(a, b) - s.radius;
 }
 
+bool ankle_height(const Model& model, const BodyState& state, double* height) {
+  double sum = 0;
+  int n = 0;
+  for (const Joint& j : model.joints) {
+    if (j.kind != "ankle" || j.child_index < 0) continue;
+    const SegmentPose& pose = state.segments[static_cast<size_t>(j.child_index)].pose;
+    sum += height_above_top(state.platform, pose.point_W(j.child_position));
+    ++n;
+  }
+  if (n == 0) return false;
+  *height = sum / n;
+  return true;
+}
+
 bool is_support_segment(const std::string& name) {
   return starts_with(name, "foot_") || starts_with(name, "toe_") || is_contact_sphere(name);
 }

@@ -42,6 +42,11 @@ double margin_of_stability(double xcom, const BaseOfSupport& bos);
 /// the top being the plane through z = platform.z, y = 0, turned by the roll about +X.
 double segment_clearance(const Model& model, const BodyState& state, int segment);
 
+/// Height above the platform top [m] of the mean of the centres of the joints of kind
+/// "ankle" (each at its child segment's `child_position`). False (height untouched) when the
+/// model has no ankle joint.
+bool ankle_height(const Model& model, const BodyState& state, double* height);
+
 /// Feet: foot_*, toe_*, heel_*, pad1_*, pad2_* (may touch the platform while standing).
 bool is_support_segment(const std::string& name);
 

@@ -10,7 +10,10 @@
 #include "vibwalk/model/model.hpp"
 #include "vibwalk/physics/body_state.hpp"
 #include "vibwalk/sim/measures/balance.hpp"
+#include "vibwalk/sim/measures/foot_slip.hpp"
+#include "vibwalk/sim/measures/frontal_mode.hpp"
 #include "vibwalk/sim/measures/signal_stats.hpp"
+#include "vibwalk/sim/measures/transfer_function.hpp"
 
 namespace vibwalk::measures {
 
@@ -22,14 +25,30 @@ struct MeasureOptions {
   std::vector<double> frequencies;
   /// Samples before this time [s] are ignored (the transient), except for the fall test.
   double start_time = 0;
-  /// Standing height of the COM above the platform top [m] (Hof's l, and the fall
-  /// reference); <= 0: taken from the first sample.
+  /// Standing height of the COM above the platform top [m] (the fall reference); <= 0:
+  /// taken from the first sample.
   double com_height = 0;
+  /// Hof's pendulum length l [m] for the XcoM; <= 0: the COM's height above the ankle
+  /// joints' centres at the first sample (the COM's height above the platform top if the
+  /// model has no ankle joint).
+  double pendulum_length = 0;
   double gravity = 9.81;  ///< [m/s^2]
   FallOptions fall;
   /// A foot counts as in contact for its GRF and COP statistics when its vertical force
   /// exceeds this [N].
   double contact_force = 1.0;
+  /// Slip: a foot is loaded while its vertical force exceeds this fraction of the body's
+  /// weight (issue 18: 10%), and the run has slipped when a foot's slip_max exceeds
+  /// slip_limit [m] (issue 18: 5 mm).
+  double slip_load_fraction = 0.1;
+  double slip_limit = 0.005;
+  /// Transfer functions (add_substep): the substep [s] of the samples given to
+  /// add_substep (<= 0: no transfer functions), the decimation (substeps per analysed
+  /// sample; the anti-aliasing low-pass cuts at 0.4 of the analysed rate), and the highest
+  /// frequency reported [Hz].
+  double substep = 0;
+  int decimation = 1;
+  double transfer_max_frequency = 10;
 };
 
 /// Statistics of one signal. rms: about zero; std: about the mean.
@@ -64,18 +83,28 @@ struct SegmentSummary {
   /// RMS(segment a_z) / RMS(platform a_z) (0 if the platform does not accelerate).
   double transmissibility = 0;
   std::vector<FrequencyResponse> response;  ///< per drive frequency
+  /// H(f) of seg a_z over platform a_z with its coherence (Welch, anti-aliased samples);
+  /// empty without add_substep samples.
+  std::vector<TransferBin> transfer;
+  /// The bin of `transfer` at the (lowest) drive frequency; frequency 0 if none.
+  TransferBin transfer_at_drive;
 };
 
 struct FootSummary {
   SignalSummary grf_x, grf_y, grf_z;  ///< [N] over the samples in contact
   SignalSummary cop_x, cop_z;         ///< [m]; cop_z relative to the platform; in contact
   double contact_fraction = 0;        ///< of the samples
+  double slip_max = 0;                ///< [m] FootSlip::slip_max (loaded: > slip_load_fraction m g)
+  double unloaded_time = 0;           ///< [s] FootSlip::unloaded_time
 };
 
 struct StandingSummary {
   double duration = 0;  ///< [s] time span of the samples used
   std::size_t samples = 0;
-  double com_height = 0;  ///< [m] l used
+  double com_height = 0;               ///< [m] the fall reference used
+  double pendulum_length = 0;          ///< [m] Hof's l used
+  std::string pendulum_from;           ///< "ankle", "platform" (no ankle joint) or "option"
+  double frame_acceleration_peak = 0;  ///< peak |platform a_z| / g [-] (see the docs' note)
   std::vector<SegmentSummary> segments;
   SignalSummary platform_z, platform_az;
   SignalSummary com_z_relative;             ///< COM z - platform z [m]; .max - .min = excursion
@@ -84,6 +113,11 @@ struct StandingSummary {
   SignalSummary margin_of_stability;        ///< [m]; .min is the study's value
   std::array<FootSummary, 2> feet;          ///< kLeft, kRight
   std::vector<ApparentMass> apparent_mass;  ///< per drive frequency
+  FrontalMode frontal_mode;                 ///< fitted to apparent_mass
+  double transfer_rate = 0;                 ///< [Hz] of the analysed samples (0: none)
+  std::size_t transfer_segment = 0;         ///< Welch segment [samples]
+  int transfer_segments = 0;                ///< segments averaged
+  bool slipped = false;                     ///< any foot's slip_max > slip_limit
   std::vector<std::string> muscle_names;
   std::vector<double> activation_rms;  ///< per muscle [-]
   bool fell = false;
@@ -97,10 +131,17 @@ class StandingMeasures {
   /// "measures: unknown segment 'pelvis'".
   StandingMeasures(const Model& model, MeasureOptions options = {});
 
-  /// One sample. `activations` indexed like Model::muscles (empty: none recorded).
+  /// One sample. `activations` indexed like Model::muscles (empty: none recorded). From
+  /// the first sample that fell on, samples are ignored: the measures cover the standing
+  /// part only.
   void add(const BodyState& state, const std::vector<double>& activations = {});
+  /// One substep's state for the transfer functions (every substep, before the sample of
+  /// the same time is given to add): low-passed and decimated by options.decimation.
+  void add_substep(const BodyState& state);
   StandingSummary summary() const;
   bool fell() const { return fall_time_ >= 0; }
+  double summary_fall_time() const { return fall_time_; }  ///< [s]; -1: none
+  const std::string& fall_reason() const { return fall_reason_; }
   double com_height() const { return l_; }
 
  private:
@@ -108,15 +149,22 @@ class StandingMeasures {
     int index = -1;
     RunningStats z, z_rel, acc;
     std::vector<SineFit> fit_z, fit_acc;
+    Decimator aa;
+    std::vector<double> acc_samples;  // anti-aliased a_z for the transfer function
   };
   struct FootAcc {
     RunningStats gx, gy, gz, cx, cz;
     std::size_t in_contact = 0;
+    FootSlip slip;
+    int segment = -1;  // the foot's segment (foot_l, foot_r), -1: none
   };
 
   const Model& model_;
   MeasureOptions opt_;
-  double l_ = 0;
+  double l_ = 0, pendulum_ = 0;
+  std::string pendulum_from_;
+  Decimator plat_aa_;
+  std::vector<double> plat_acc_samples_;
   std::vector<SegmentAcc> seg_;
   std::vector<SineFit> plat_fit_z_, plat_fit_acc_, force_fit_;
   RunningStats plat_z_, plat_az_, com_rel_, xcom_, mos_;
