@@ -45,6 +45,10 @@ for c in reflex hab_had; do
   python3 "$root/scripts/study/compare.py" "$docs/summary_$c.csv" \
     "$docs/summary_${c}_half_substep.csv" > "$docs/substep_check_$c.txt" 2>&1
 done
+# The frontal mode fitted across each amplitude's frequencies (scripts/study/frontal_mode.py).
+for c in "" _reflex _hab_had; do
+  python3 "$root/scripts/study/frontal_mode.py" "$docs/summary$c.csv" > "$docs/frontal_mode$c.md"
+done
 python3 "$py" collect-sensitivity "$out/sensitivity" > "$docs/sensitivity.csv"
 python3 "$root/scripts/study/sensitivity.py" "$docs/sensitivity.csv" > "$docs/sensitivity.md"
 for c in reflex hab_had; do
@@ -54,4 +58,5 @@ for c in reflex hab_had; do
     > "$docs/sensitivity_$c.md"
 done
 bash "$root/scripts/study/plot_study.sh"
-echo "run_study: $docs/summary*.csv, $docs/substep_check*.txt, $docs/sensitivity.md, figures"
+echo "run_study: $docs/summary*.csv, $docs/substep_check*.txt, $docs/sensitivity.md," \
+  "$docs/frontal_mode*.md, figures"
