@@ -51,6 +51,22 @@ void add_fall_keys(std::vector<Parameter>& params, FallSpec& fall) {
   params.push_back({"fall.contact_tolerance", "m", false,
                     [&fall] { return xml::format_number(fall.contact_tolerance); },
                     number_into(fall.contact_tolerance, non_negative)});
+  params.push_back({"fall.com_outside", "m", false,
+                    [&fall] {
+                      return fall.com_outside < 0 ? std::string("off")
+                                                  : xml::format_number(fall.com_outside);
+                    },
+                    [&fall](const std::string& t) -> std::string {
+                      if (t == "off") {
+                        fall.com_outside = -1;
+                        return "";
+                      }
+                      double v = 0;
+                      const std::string p = number_into(v, non_negative)(t);
+                      if (!p.empty()) return p + " (or off)";
+                      fall.com_outside = v;
+                      return "";
+                    }});
 }
 
 }  // namespace vibwalk::runner

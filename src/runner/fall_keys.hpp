@@ -1,5 +1,5 @@
 // The --set keys of the fall criterion (issue 18): fall.stop, fall.com_ratio,
-// fall.contact_tolerance (docs/scenario-format.md "`--set` keys").
+// fall.contact_tolerance, fall.com_outside (docs/scenario-format.md "`--set` keys").
 #pragma once
 
 #include <vector>

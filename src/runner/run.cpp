@@ -236,6 +236,7 @@ RunResult execute_run(PreparedRun& run, const RunRequest& request, const RunHook
     mo.frequencies = {run.scenario.platform.sine.frequency};
   mo.fall.com_ratio = run.scenario.fall.com_ratio;
   mo.fall.contact_tolerance = run.scenario.fall.contact_tolerance;
+  mo.fall.com_outside = run.scenario.fall.com_outside;
   mo.substep = run.substep;  // transfer functions: every substep, decimated to the record rate
   mo.decimation = static_cast<int>(run.record_every);
   std::unique_ptr<measures::StandingMeasures> study;

@@ -2,6 +2,7 @@ vibwalk_add_test(measures_tests
   test_signal_stats.cpp
   test_balance.cpp
   test_foot_slip.cpp
+  test_fall_outside.cpp
   test_transfer_function.cpp
   test_sdof_platform.cpp
 )

@@ -110,4 +110,18 @@ TEST(RunFall, BadFallValuesAreErrors) {
             "--set: error: key 'fall.contact_tolerance': must be >= 0, got -0.001\n");
   EXPECT_EQ(prepare_error({"fall.com_ratio=x"}),
             "--set: error: key 'fall.com_ratio': not a number: 'x'\n");
+  EXPECT_EQ(prepare_error({"fall.com_outside=-0.1"}),
+            "--set: error: key 'fall.com_outside': must be >= 0, got -0.1 (or off)\n");
+}
+
+TEST(RunFall, ComOutsideTheBaseIsOffByDefault) {
+  // The criterion itself: test FallOutside.ComBeyondTheFeetsEdgeByHand. Here the key's
+  // default and its value reach the run.
+  const Outcome a = run_with("fall_default", {});
+  const Outcome b = run_with("fall_outside", {"fall.com_outside=0.05"});
+  EXPECT_EQ(a.summary["provenance"]["parameters"]["fall.com_outside"], "off");
+  EXPECT_EQ(b.summary["provenance"]["parameters"]["fall.com_outside"], "0.05");
+  // The collapse with no controller is vertical: the COM stays over the feet, the same fall.
+  EXPECT_EQ(b.summary["fall_time"], a.summary["fall_time"]);
+  EXPECT_EQ(b.summary["measures"]["fall_reason"], a.summary["measures"]["fall_reason"]);
 }

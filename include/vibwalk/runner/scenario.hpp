@@ -135,6 +135,7 @@ struct FallSpec {
   bool stop = true;                  ///< a fall ends the run (exit 4, end "fell")
   double com_ratio = 0.7;            ///< fallen: COM below this fraction of its standing height
   double contact_tolerance = 0.002;  ///< [m] a non-foot segment this close to the top touches
+  double com_outside = -1;           ///< [m] COM this far outside the base of support; < 0: off
 };
 
 struct Scenario {

@@ -95,6 +95,18 @@ FallCheck check_fall(const Model& model, const BodyState& state, double standing
     out.reason = buf;
     return out;
   }
+  if (options.com_outside >= 0) {
+    const BaseOfSupport b = base_of_support(model, state, options.contact_tolerance);
+    const double z = state.com_W.z() - state.platform.z;
+    const double outside = b.empty() ? 0.0 : std::max(b.z_min - z, z - b.z_max);
+    if (outside > options.com_outside) {
+      std::snprintf(buf, sizeof buf, "COM %.3f m outside the base of support (more than %.3f m)",
+                    outside, options.com_outside);
+      out.fallen = true;
+      out.reason = buf;
+      return out;
+    }
+  }
   for (size_t i = 0; i < model.segments.size(); ++i) {
     if (is_support_segment(model.segments[i].name)) continue;
     if (segment_clearance(model, state, static_cast<int>(i)) < options.contact_tolerance) {

@@ -53,6 +53,9 @@ bool is_support_segment(const std::string& name);
 struct FallOptions {
   double com_ratio = 0.7;            ///< fallen below this fraction of the standing COM height
   double contact_tolerance = 0.002;  ///< [m] clearance counted as touching
+  /// [m] fallen when the COM's mediolateral position (platform coordinates) lies more than
+  /// this outside the base of support's lateral edges; < 0: off (the default).
+  double com_outside = -1;
 };
 
 struct FallCheck {
@@ -63,7 +66,9 @@ struct FallCheck {
 
 /// Fall per issue 8: COM height above the platform top below com_ratio * standing_com_height,
 /// or any segment but the feet touching the platform (geometric: segment_clearance <
-/// contact_tolerance; BodyState has no per-segment contact).
+/// contact_tolerance; BodyState has no per-segment contact); and, with com_outside >= 0
+/// (issue 18), the COM more than com_outside outside the base of support's lateral edges
+/// ("COM 0.060 m outside the base of support (more than 0.050 m)").
 FallCheck check_fall(const Model& model, const BodyState& state, double standing_com_height,
                      const FallOptions& options = {});
 

@@ -1,0 +1,45 @@
+// The optional fall criterion of issue 18: the COM outside the base of support's lateral
+// edges (FallOptions::com_outside), on the default model's standing pose by hand.
+#include <gtest/gtest.h>
+
+#include "model_files.hpp"
+#include "vibwalk/model/kinematics.hpp"
+#include "vibwalk/sim/measures/balance.hpp"
+
+namespace vibwalk::measures {
+namespace {
+
+BodyState standing(const Model& m) {
+  BodyState s = BodyState::zeros(m);
+  const auto pose = standing_pose(m, zero_angles(m));
+  for (size_t i = 0; i < pose.size(); ++i) s.segments[i].pose = pose[i];
+  s.com_W = centre_of_mass(m, pose);
+  return s;
+}
+
+TEST(FallOutside, ComBeyondTheFeetsEdgeByHand) {
+  const Model& m = test::deleva();
+  BodyState s = standing(m);
+  const double l = s.com_W.y();
+  // The base's lateral edges are at +-0.19 m (test MarginOfStability.DefaultModelStandingByHand);
+  // the COM moved to z = 0.25 m (platform at 0.01 m): 0.05 m outside.
+  s.platform.z = 0.01;
+  for (auto& g : s.segments) g.pose.p_W.z() += 0.01;
+  s.com_W.z() = 0.26;
+  FallOptions o;
+  EXPECT_FALSE(check_fall(m, s, l, o).fallen);  // off by default
+  o.com_outside = 0.049;
+  const FallCheck f = check_fall(m, s, l, o);
+  EXPECT_TRUE(f.fallen);
+  EXPECT_EQ(f.reason, "COM 0.060 m outside the base of support (more than 0.049 m)");
+  o.com_outside = 0.061;
+  EXPECT_FALSE(check_fall(m, s, l, o).fallen);
+  // The other side: z = -0.20 m relative, 0.01 m outside the left edge.
+  s.com_W.z() = 0.01 - 0.20;
+  o.com_outside = 0.0;
+  EXPECT_EQ(check_fall(m, s, l, o).reason,
+            "COM 0.010 m outside the base of support (more than 0.000 m)");
+}
+
+}  // namespace
+}  // namespace vibwalk::measures
