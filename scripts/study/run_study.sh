@@ -26,16 +26,14 @@ for c in reflex hab_had; do
 done
 # Each line is one independent shell command (its values shell-quoted): GNU parallel, xargs
 # or a Slurm array run the same file.
-# Progress: each case prints vibwalk-run's last line ("finished: ... -> OUT", or why it
-# stopped) as it ends.
+# Progress: each case prints vibwalk-run's last line ("finished: ... -> OUT", "fell: ...", or
+# why it stopped) as it ends (scripts/study/run_case.sh: a fall, exit 4, is a result).
 echo "run_study: $(cat "$out"/cases_*.txt | wc -l) cases on $(nproc) cores"
+case_sh="$root/scripts/study/run_case.sh"
 if command -v parallel >/dev/null 2>&1; then
-  cat "$out"/cases_*.txt |
-    parallel -j "$(nproc)" 'bash -o pipefail -c {}" 2>&1 | tail -n 1" || echo "case stopped: "{}'
+  cat "$out"/cases_*.txt | parallel -j "$(nproc)" bash "$case_sh" {}
 else
-  cat "$out"/cases_*.txt |
-    xargs -d '\n' -P "$(nproc)" -I{} bash -o pipefail -c \
-      '{} 2>&1 | tail -n 1 || echo "case stopped: {}"'
+  cat "$out"/cases_*.txt | xargs -d '\n' -P "$(nproc)" -I{} bash "$case_sh" {}
 fi
 python3 "$py" collect "$out/h1ms" > "$docs/summary.csv"
 python3 "$py" collect "$out/h05ms" > "$docs/summary_half_substep.csv"
@@ -47,6 +45,10 @@ for c in reflex hab_had; do
   python3 "$root/scripts/study/compare.py" "$docs/summary_$c.csv" \
     "$docs/summary_${c}_half_substep.csv" > "$docs/substep_check_$c.txt" 2>&1
 done
+# The frontal mode fitted across each amplitude's frequencies (scripts/study/frontal_mode.py).
+for c in "" _reflex _hab_had; do
+  python3 "$root/scripts/study/frontal_mode.py" "$docs/summary$c.csv" > "$docs/frontal_mode$c.md"
+done
 python3 "$py" collect-sensitivity "$out/sensitivity" > "$docs/sensitivity.csv"
 python3 "$root/scripts/study/sensitivity.py" "$docs/sensitivity.csv" > "$docs/sensitivity.md"
 for c in reflex hab_had; do
@@ -56,4 +58,5 @@ for c in reflex hab_had; do
     > "$docs/sensitivity_$c.md"
 done
 bash "$root/scripts/study/plot_study.sh"
-echo "run_study: $docs/summary*.csv, $docs/substep_check*.txt, $docs/sensitivity.md, figures"
+echo "run_study: $docs/summary*.csv, $docs/substep_check*.txt, $docs/sensitivity.md," \
+  "$docs/frontal_mode*.md, figures"

@@ -214,6 +214,7 @@ void Session::start_run(std::shared_ptr<const setup::RunSetup> compiled) {
   }
   run_ = std::move(run);
   setup_ = std::move(compiled);
+  run_->begin();
   const double h = run_->simulation().substep();
   clock_.reset(h);
   clock_.set_max_steps(std::max(1L, std::lround(settings_.max_frame_sim / h)));
@@ -356,9 +357,13 @@ long Session::advance(double wall_dt) {
 
 bool Session::step_once() {
   if (!has_model()) return false;
+  const bool stop_at_fall = setup_->scenario.fall.stop;
+  if (stop_at_fall && run_->fell()) return false;
   sync_excitations();
   if (!run_->step()) return false;
   after_step();
+  if (stop_at_fall && run_->fell())
+    errors_ = run_->fall_message() + " (fall.stop: Reset starts again)";
   return true;
 }
 

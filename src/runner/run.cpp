@@ -28,6 +28,8 @@ const char* to_string(RunEnd e) {
       return "diverged";
     case RunEnd::failed:
       return "failed";
+    case RunEnd::fell:
+      return "fell";
   }
   return "?";
 }
@@ -154,7 +156,7 @@ RunResult execute_run(std::shared_ptr<const setup::RunSetup> setup, const RunReq
   };
 
   Progress progress(hooks.progress, hooks.progress_is_terminal, setup->duration());
-  run->record();
+  run->begin();
   frames_due(0);
   for (long step = 1; step <= setup->total_steps; ++step) {
     if ((hooks.should_stop && hooks.should_stop()) ||
@@ -176,6 +178,11 @@ RunResult execute_run(std::shared_ptr<const setup::RunSetup> setup, const RunReq
     }
     frames_due(step);
     progress.update(sim->time());
+    if (run->fell() && setup->scenario.fall.stop) {
+      r.end = RunEnd::fell;
+      r.message = run->fall_message();
+      break;
+    }
   }
   r.wall = progress.wall();
   progress.clear();
@@ -217,9 +224,13 @@ RunResult execute_run(std::shared_ptr<const setup::RunSetup> setup, const RunReq
     case RunEnd::failed:
       r.exit_code = kExitFailed;
       break;
+    case RunEnd::fell:
+      r.exit_code = kExitFell;
+      break;
   }
   nlohmann::ordered_json measures_out;
   if (run->measures()) measures_out = measures_json(run->measures()->summary());
+  if (run->fell()) r.fall_time = run->measures()->summary_fall_time();
   std::vector<std::pair<std::string, std::string>> inputs;
   for (const std::string& f : setup->input_files) inputs.emplace_back(f, fnv1a64_file(f));
   SummaryInput in{*setup,

@@ -149,6 +149,11 @@ bool run_options(RunSetup& r, Diagnostics& diag) {
   mo.start_time = std::min(1.0, 0.25 * s.duration);
   if (s.platform.kind == PlatformKind::sine && s.platform.sine.frequency > 0)
     mo.frequencies = {s.platform.sine.frequency};
+  mo.fall.com_ratio = s.fall.com_ratio;
+  mo.fall.contact_tolerance = s.fall.contact_tolerance;
+  mo.fall.com_outside = s.fall.com_outside;
+  mo.substep = r.substep;  // transfer functions: every substep, decimated to the record rate
+  mo.decimation = static_cast<int>(r.record_every);
 
   // Channel patterns that select nothing are probably typos.
   RecordChannels channels(m);

@@ -195,6 +195,26 @@ void add_run_keys(Adder& add, Model& m, Scenario& s) {
       number_into(s.guard.max_angular_speed, "guard.max_angular_speed"));
   add("guard.max_limit_excess", "guard.max_limit_excess", number_of(s.guard.max_limit_excess_deg),
       number_into(s.guard.max_limit_excess_deg, "guard.max_limit_excess"));
+  FallSpec& fall = s.fall;
+  add("fall.stop", "fall.stop", bool_of(fall.stop), bool_into(fall.stop));
+  add("fall.com_ratio", "fall.com_ratio", number_of(fall.com_ratio),
+      number_into(fall.com_ratio, "fall.com_ratio"));
+  add("fall.contact_tolerance", "fall.contact_tolerance", number_of(fall.contact_tolerance),
+      number_into(fall.contact_tolerance, "fall.contact_tolerance"));
+  add(
+      "fall.com_outside", "fall.com_outside",
+      [&fall] { return fall.com_outside < 0 ? std::string("off") : num(fall.com_outside); },
+      [&fall](const std::string& t) -> std::string {
+        if (t == "off") {
+          fall.com_outside = -1;
+          return "";
+        }
+        double v = 0;
+        const std::string p = number_into(v, "fall.com_outside")(t);
+        if (!p.empty()) return p + " (or off)";
+        fall.com_outside = v;
+        return "";
+      });
   for (const Joint& j : m.joints) {
     if (j.dof() == 0) continue;
     for (const auto& c : j.coords) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "xml_reader.hpp"
+
 namespace vibwalk::setup {
 
 /// Feeds the study's measures every recorded sample.
@@ -15,6 +17,7 @@ class Run::MeasuresObserver : public SampleObserver {
     measures_.add(s.state, activations_);
   }
   const measures::StandingMeasures& measures() const { return measures_; }
+  void add_substep(const BodyState& state) { measures_.add_substep(state); }
 
  private:
   measures::StandingMeasures measures_;
@@ -87,10 +90,26 @@ void Run::change_platform(std::shared_ptr<const RunSetup> setup) {
   setup_ = std::move(setup);
 }
 
+void Run::begin() {
+  if (measures_) measures_->add_substep(sim_->state());
+  record();
+}
+
 bool Run::step() {
   if (!sim_->step()) return false;
+  if (measures_) measures_->add_substep(sim_->state());
   if (sim_->steps() % setup_->record_every == 0) record();
   return true;
+}
+
+bool Run::fell() const {
+  return measures_ && measures_->measures().fell();
+}
+
+std::string Run::fall_message() const {
+  if (!fell()) return "";
+  const auto& m = measures_->measures();
+  return "fell at t = " + xml::format_number(m.summary_fall_time()) + " s: " + m.fall_reason();
 }
 
 }  // namespace vibwalk::setup

@@ -1,4 +1,4 @@
-vibwalk_add_test(runner_tests test_run.cpp)
+vibwalk_add_test(runner_tests test_run.cpp test_run_fall.cpp)
 target_link_libraries(runner_tests PRIVATE vibwalk_runner nlohmann_json::nlohmann_json)
 
 vibwalk_add_test(runner_cli_tests test_run_cli.cpp)

@@ -52,7 +52,10 @@ class Run {
   /// Attached observers get every recorded sample from then on (not owned).
   void add_observer(SampleObserver* observer);
   void remove_observer(SampleObserver* observer);
-  /// Records the current state now (the t = 0 row): every observer gets it.
+  /// The initial state (t = 0): the measures' first substep and every observer's first
+  /// sample (the t = 0 row). Call once, before the first step().
+  void begin();
+  /// Records the current state now: every observer gets it.
   void record();
   /// One substep; records a sample every record_every substeps. False once the guard
   /// stopped the run (nothing recorded then).
@@ -62,6 +65,10 @@ class Run {
   /// A setup that differs from this run's in its platform motion only (the window's
   /// panel): the new motion applies from the current time, without a restart.
   void change_platform(std::shared_ptr<const RunSetup> setup);
+  /// True once the study's measures saw a fall (docs/posture-control.md "Measures").
+  bool fell() const;
+  /// "fell at t = 15.84 s: <reason>" (after fell()).
+  std::string fall_message() const;
   /// True when the run has done its setup's total_steps.
   bool finished() const { return sim_->steps() >= setup_->total_steps; }
 

@@ -65,6 +65,20 @@ double segment_clearance(const Model& model, const BodyState& state, int segment
   return std::min(a, b) - s.radius;
 }
 
+bool ankle_height(const Model& model, const BodyState& state, double* height) {
+  double sum = 0;
+  int n = 0;
+  for (const Joint& j : model.joints) {
+    if (j.kind != "ankle" || j.child_index < 0) continue;
+    const SegmentPose& pose = state.segments[static_cast<size_t>(j.child_index)].pose;
+    sum += height_above_top(state.platform, pose.point_W(j.child_position));
+    ++n;
+  }
+  if (n == 0) return false;
+  *height = sum / n;
+  return true;
+}
+
 bool is_support_segment(const std::string& name) {
   return starts_with(name, "foot_") || starts_with(name, "toe_") || is_contact_sphere(name);
 }
@@ -80,6 +94,18 @@ FallCheck check_fall(const Model& model, const BodyState& state, double standing
     out.fallen = true;
     out.reason = buf;
     return out;
+  }
+  if (options.com_outside >= 0) {
+    const BaseOfSupport b = base_of_support(model, state, options.contact_tolerance);
+    const double z = state.com_W.z() - state.platform.z;
+    const double outside = b.empty() ? 0.0 : std::max(b.z_min - z, z - b.z_max);
+    if (outside > options.com_outside) {
+      std::snprintf(buf, sizeof buf, "COM %.3f m outside the base of support (more than %.3f m)",
+                    outside, options.com_outside);
+      out.fallen = true;
+      out.reason = buf;
+      return out;
+    }
   }
   for (size_t i = 0; i < model.segments.size(); ++i) {
     if (is_support_segment(model.segments[i].name)) continue;
