@@ -40,6 +40,7 @@ if(NOT VIBWALK_GIT_COMMIT)
   set(VIBWALK_GIT_COMMIT "unknown")
 endif()
 
+add_subdirectory(src/io)
 add_subdirectory(src/model)
 add_subdirectory(src/muscle)
 add_subdirectory(src/physics)

@@ -12,6 +12,6 @@ add_library(vibwalk_model STATIC
 target_include_directories(vibwalk_model PUBLIC "${PROJECT_SOURCE_DIR}/include"
                                           PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(vibwalk_model
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen vibwalk_io
   PRIVATE tinyxml2::tinyxml2 nlohmann_json::nlohmann_json vibwalk_warnings)
 set_target_properties(vibwalk_model PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "vibwalk/io/input_file.hpp"
 #include "vibwalk/model/loader.hpp"
 #include "xml_reader.hpp"
 
@@ -475,14 +476,13 @@ std::optional<Model> load_model_from_string(const std::string& text, const std::
 }
 
 std::optional<Model> load_model(const std::string& path, Diagnostics& diag) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diag.error(path, 0, "cannot open the model file");
+  io::InputError e;
+  const auto text = io::read_input_file(path, "model file", &e);
+  if (!text) {
+    diag.error(path, e.line, e.message);
     return std::nullopt;
   }
-  std::ostringstream s;
-  s << in.rdbuf();
-  return load_model_from_string(s.str(), path, diag);
+  return load_model_from_string(*text, path, diag);
 }
 
 }  // namespace vibwalk

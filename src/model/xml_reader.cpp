@@ -1,10 +1,13 @@
 #include "xml_reader.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
+
+#include "vibwalk/io/input_file.hpp"
 
 namespace vibwalk::xml {
 
@@ -38,14 +41,53 @@ std::string format_vec3(const Eigen::Vector3d& v) {
   return format_number(v.x()) + " " + format_number(v.y()) + " " + format_number(v.z());
 }
 
+namespace {
+
+/// tinyxml2's error in plain words.
+const char* plain_xml_error(tinyxml2::XMLError id) {
+  switch (id) {
+    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT:
+      return "the file holds no XML element (it is empty or only whitespace)";
+    case tinyxml2::XML_ERROR_PARSING_ELEMENT:
+      return "an element is malformed or not closed";
+    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE:
+      return "an attribute is malformed (name=\"value\" expected)";
+    case tinyxml2::XML_ERROR_PARSING_TEXT:
+      return "malformed text between elements";
+    case tinyxml2::XML_ERROR_PARSING_CDATA:
+      return "a CDATA section is not closed";
+    case tinyxml2::XML_ERROR_PARSING_COMMENT:
+      return "a comment is not closed (-->)";
+    case tinyxml2::XML_ERROR_PARSING_DECLARATION:
+      return "the <?...?> declaration is malformed";
+    case tinyxml2::XML_ERROR_PARSING_UNKNOWN:
+      return "a <!...> part is malformed";
+    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT:
+      return "an end tag does not match its start tag";
+    case tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED:
+      return "elements are nested too deeply";
+    default:
+      return "the text is not well-formed XML";
+  }
+}
+
+}  // namespace
+
 bool parse_document(tinyxml2::XMLDocument& doc, const std::string& text, const std::string& path,
                     Diagnostics& diag) {
+  int bad_line = 0;
+  std::size_t bad_byte = 0;
+  if (!io::valid_utf8(text, &bad_line, &bad_byte)) {
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "0x%02x", static_cast<unsigned char>(text[bad_byte]));
+    diag.error(path, bad_line, std::string("the file is not valid UTF-8 (byte ") + hex + ")");
+    return false;
+  }
   if (doc.Parse(text.c_str(), text.size()) == tinyxml2::XML_SUCCESS) return true;
-  std::string msg = doc.ErrorStr() ? doc.ErrorStr() : "parse error";
-  // tinyxml2's text repeats the line; keep the reason only.
-  const auto pos = msg.find(": ");
-  if (msg.rfind("Error=", 0) == 0 && pos != std::string::npos) msg = msg.substr(pos + 2);
-  diag.error(path, doc.ErrorLineNum(), "malformed XML: " + msg);
+  // tinyxml2's own text ("Error=XML_ERROR_... ErrorID=13 (0xd) Line number=0") is not for
+  // users: plain words, and line 1 when it gives none.
+  diag.error(path, std::max(1, doc.ErrorLineNum()),
+             std::string("malformed XML: ") + plain_xml_error(doc.ErrorID()));
   return false;
 }
 

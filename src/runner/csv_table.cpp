@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "vibwalk/io/input_file.hpp"
 #include "xml_reader.hpp"
 
 namespace vibwalk::runner {
@@ -67,14 +68,14 @@ std::optional<CsvTable> parse_csv_table(const std::string& text, const std::stri
 }
 
 std::optional<CsvTable> read_csv_table(const std::string& path, std::string* error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    if (error) *error = path + ": error: cannot open the CSV file";
+  io::InputError e;
+  const auto text = io::read_input_file(path, "CSV file", &e);
+  if (!text) {
+    if (error)
+      *error = path + (e.line > 0 ? ":" + std::to_string(e.line) : "") + ": error: " + e.message;
     return std::nullopt;
   }
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parse_csv_table(s.str(), path, error);
+  return parse_csv_table(*text, path, error);
 }
 
 }  // namespace vibwalk::runner

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "csv_table.hpp"
+#include "vibwalk/io/input_file.hpp"
 #include "vibwalk/runner/scenario.hpp"
 #include "xml_reader.hpp"
 
@@ -594,14 +595,13 @@ std::optional<Scenario> load_scenario_from_string(const std::string& text, const
 }
 
 std::optional<Scenario> load_scenario(const std::string& path, Diagnostics& diag) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diag.error(path, 0, "cannot open the scenario file");
+  io::InputError e;
+  const auto text = io::read_input_file(path, "scenario file", &e);
+  if (!text) {
+    diag.error(path, e.line, e.message);
     return std::nullopt;
   }
-  std::ostringstream s;
-  s << in.rdbuf();
-  return load_scenario_from_string(s.str(), path, diag);
+  return load_scenario_from_string(*text, path, diag);
 }
 
 }  // namespace vibwalk::runner

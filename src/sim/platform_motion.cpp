@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "vibwalk/io/input_file.hpp"
+
 namespace vibwalk {
 
 namespace {
@@ -67,14 +69,14 @@ PlatformMotion PlatformMotion::series(std::vector<double> t, std::vector<double>
 
 std::optional<PlatformMotion> PlatformMotion::from_csv(const std::string& path,
                                                        std::string* error) {
-  std::ifstream in(path);
-  if (!in) {
-    if (error) *error = path + ": error: cannot open platform motion file";
+  io::InputError e;
+  const auto text = io::read_input_file(path, "platform motion file", &e);
+  if (!text) {
+    if (error)
+      *error = path + (e.line > 0 ? ":" + std::to_string(e.line) : "") + ": error: " + e.message;
     return std::nullopt;
   }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return from_csv_text(ss.str(), path, error);
+  return from_csv_text(*text, path, error);
 }
 
 std::optional<PlatformMotion> PlatformMotion::from_csv_text(const std::string& text,

@@ -165,7 +165,9 @@ TEST(Session, PlatformSettingsReachTheSimulation) {
   s.platform().waveform = Waveform::csv;
   s.platform().csv_path = "/nonexistent_vibwalk/motion.csv";
   EXPECT_FALSE(s.apply_platform());
-  EXPECT_EQ(s.errors(), "/nonexistent_vibwalk/motion.csv: error: cannot open platform motion file");
+  EXPECT_EQ(s.errors(),
+            "/nonexistent_vibwalk/motion.csv: error: cannot open the platform motion file: No "
+            "such file or directory");
   EXPECT_EQ(s.platform().waveform, Waveform::sine);  // back to what runs
   EXPECT_NEAR(s.simulation().time(), 0.1, 1e-12);
 }

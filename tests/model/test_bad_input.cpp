@@ -179,7 +179,9 @@ TEST(BadInput, WrongRootAndMissingFile) {
             "m.xml:1: error: root element is <model>, expected <vibwalk_model>\n");
   Diagnostics diag;
   EXPECT_FALSE(load_model("/nonexistent/vibwalk.xml", diag));
-  EXPECT_EQ(diag.format(), "/nonexistent/vibwalk.xml: error: cannot open the model file\n");
+  EXPECT_EQ(diag.format(),
+            "/nonexistent/vibwalk.xml: error: cannot open the model file: No such file or "
+            "directory\n");
 }
 
 TEST(BadInput, BadEnumsAndAxes) {

@@ -80,7 +80,8 @@ TEST(DescribeCli, MissingFileAndBadArguments) {
   auto r = run("--describe /nonexistent.xml");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.out, "");
-  EXPECT_EQ(r.err, "/nonexistent.xml: error: cannot open the model file\n");
+  EXPECT_EQ(r.err,
+            "/nonexistent.xml: error: cannot open the model file: No such file or directory\n");
   r = run("--frobnicate");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.out, "");

@@ -205,7 +205,7 @@ TEST(Scenario, BadInputMessages) {
        "frequency/>\n"},
       {scenario_xml(sim, "  <platform motion=\"csv\" file=\"/nonexistent/p.csv\"/>\n"),
        "s.xml:4: error: cannot read the platform CSV: /nonexistent/p.csv: error: cannot open "
-       "platform motion file\n"},
+       "the platform motion file: No such file or directory\n"},
       {scenario_xml(sim, "  <record rate=\"0\"/>\n"),
        "s.xml:4: error: record rate must be > 0 Hz, got 0\n"},
       {scenario_xml(sim, "  <snapshots times=\"1 -2\"/>\n"),
@@ -297,7 +297,9 @@ TEST(Scenario, ExcitationCsvProblemsNameTheCsvLine) {
 TEST(Scenario, MissingFile) {
   Diagnostics d;
   EXPECT_FALSE(load_scenario("/nonexistent/s.xml", d));
-  EXPECT_EQ(d.format(), "/nonexistent/s.xml: error: cannot open the scenario file\n");
+  EXPECT_EQ(
+      d.format(),
+      "/nonexistent/s.xml: error: cannot open the scenario file: No such file or directory\n");
 }
 
 TEST(Scenario, DefaultScenarioLoads) {

@@ -81,5 +81,7 @@ TEST(PlatformMotion, BadCsvGivesFileAndLine) {
   }
   std::string err;
   EXPECT_FALSE(PlatformMotion::from_csv("/nonexistent/p.csv", &err));
-  EXPECT_EQ(err, "/nonexistent/p.csv: error: cannot open platform motion file");
+  EXPECT_EQ(err,
+            "/nonexistent/p.csv: error: cannot open the platform motion file: No such file or "
+            "directory");
 }
