@@ -76,8 +76,12 @@ int run_command(int argc, char** argv, int first) {
   struct sigaction sa {};
   sa.sa_handler = on_signal;
   sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  // SIGINT, SIGTERM, SIGHUP and SIGQUIT end the run the same way: consistent files,
+  // complete: false, exit 128 + the signal (130, 143, 129, 131).
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaction(sig, &sa, nullptr);
+  // A file-size limit (ulimit -f) makes write() fail with EFBIG, reported like a full disk
+  // (exit 1), instead of killing the run with SIGXFSZ.
+  std::signal(SIGXFSZ, SIG_IGN);
 
   OffscreenFrames frames;
   runner::RunHooks hooks;

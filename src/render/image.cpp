@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <system_error>
 
+#include "vibwalk/io/part_file.hpp"
+
 namespace vibwalk::render {
 
 bool write_png(const std::string& path, const Image& image, std::string* error) {
@@ -16,20 +18,19 @@ bool write_png(const std::string& path, const Image& image, std::string* error) 
     if (error) *error = path + ": image has no pixels or a wrong buffer size";
     return false;
   }
-  const std::string part = path + ".part";
-  if (!stbi_write_png(part.c_str(), image.width, image.height, 4, image.rgba.data(),
-                      image.width * 4)) {
-    if (error) *error = part + ": cannot write PNG";
-    std::remove(part.c_str());
+  // Encoded in memory, then written through io::PartFile: every write, the flush and the
+  // close are checked (stb's own file writer does not check them), never through a symlink.
+  std::string png;
+  auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                               static_cast<std::size_t>(size));
+  };
+  if (!stbi_write_png_to_func(append, &png, image.width, image.height, 4, image.rgba.data(),
+                              image.width * 4)) {
+    if (error) *error = path + ": cannot encode PNG";
     return false;
   }
-  std::error_code ec;
-  std::filesystem::rename(part, path, ec);
-  if (ec) {
-    if (error) *error = path + ": cannot rename from .part: " + ec.message();
-    return false;
-  }
-  return true;
+  return io::write_file_safely(path, png, error);
 }
 
 std::optional<Image> read_png(const std::string& path, std::string* error) {

@@ -5,10 +5,12 @@ add_library(vibwalk_runner STATIC
   csv_table.cpp
   excitation.cpp
   glob.cpp
+  output_dir.cpp
   output_files.cpp
   parameters.cpp
   run.cpp
   run_channels.cpp
+  run_limits.cpp
   scenario_loader.cpp
   scenario_resolve.cpp
   summary.cpp

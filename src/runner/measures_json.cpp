@@ -71,6 +71,12 @@ nlohmann::ordered_json measures_json(const measures::StandingSummary& s) {
   j["fell"] = s.fell;
   j["fall_time"] = {{"value", s.fall_time}, {"unit", "s"}};
   j["fall_reason"] = s.fall_reason;
+  if (!s.missing_segments.empty()) {
+    j["not_measured"] = s.missing_segments;
+    j["note"] =
+        "the model has no segment named as listed in not_measured: those segments' "
+        "motion is not measured";
+  }
   return j;
 }
 

@@ -1,9 +1,13 @@
 #include "vibwalk/runner/output_files.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -11,61 +15,43 @@
 
 namespace vibwalk::runner {
 
-namespace {
-
-std::string sys_error(const std::string& path, const char* what) {
-  return path + ": error: " + what + ": " + std::strerror(errno);
-}
-
-bool rename_part(const std::string& part, const std::string& path, std::string* error) {
-  std::error_code ec;
-  std::filesystem::rename(part, path, ec);
-  if (ec && error) *error = path + ": error: cannot rename " + part + ": " + ec.message();
-  return !ec;
-}
-
-}  // namespace
-
-OutputFiles::~OutputFiles() {
-  if (csv_) std::fclose(csv_);
-  if (sto_rows_) std::fclose(sto_rows_);
-}
-
 bool OutputFiles::open(const std::string& dir, const std::vector<Channel>& channels,
                        std::string* error) {
   dir_ = dir;
   channels_ = channels;
   stats_.assign(channels.size(), {});
-  const std::string csv = dir + "/channels.csv.part";
-  const std::string rows = dir + "/channels.sto.rows.part";
-  csv_ = std::fopen(csv.c_str(), "wb");
-  if (!csv_) {
-    if (error) *error = sys_error(csv, "cannot write");
+  // channels.sto.rows is a scratch file: PartFile names it channels.sto.rows.part.
+  if (!csv_.open(dir + "/channels.csv", error) ||
+      !sto_rows_.open(dir + "/channels.sto.rows", error))
     return false;
-  }
-  sto_rows_ = std::fopen(rows.c_str(), "wb");
-  if (!sto_rows_) {
-    if (error) *error = sys_error(rows, "cannot write");
-    return false;
-  }
+  open_ = true;
   line_.clear();
   for (size_t i = 0; i < channels.size(); ++i) line_ += (i ? "," : "") + channels[i].name;
   line_ += '\n';
-  ok_ = std::fwrite(line_.data(), 1, line_.size(), csv_) == line_.size();
+  ok_ = csv_.write(line_);
   return ok_;
 }
 
 bool OutputFiles::write_row(const std::vector<double>& values) {
-  if (!csv_ || !sto_rows_) return false;
+  if (!open_) return false;
+  for (size_t i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i])) {
+      non_finite_ = (i < channels_.size() ? channels_[i].name : "column " + std::to_string(i)) +
+                    " = " +
+                    (std::isnan(values[i]) ? "nan"
+                     : values[i] > 0       ? "inf"
+                                           : "-inf");
+      return false;
+    }
   line_.clear();
   for (size_t i = 0; i < values.size(); ++i) {
     if (i) line_ += ',';
     append_double(line_, values[i]);
   }
   line_ += '\n';
-  ok_ = ok_ && std::fwrite(line_.data(), 1, line_.size(), csv_) == line_.size();
+  ok_ = ok_ && csv_.write(line_);
   std::replace(line_.begin(), line_.end(), ',', '\t');
-  ok_ = ok_ && std::fwrite(line_.data(), 1, line_.size(), sto_rows_) == line_.size();
+  ok_ = ok_ && sto_rows_.write(line_);
   for (size_t i = 0; i < values.size() && i < stats_.size(); ++i) {
     ChannelStats& s = stats_[i];
     if (rows_ == 0) {
@@ -81,47 +67,45 @@ bool OutputFiles::write_row(const std::vector<double>& values) {
 }
 
 bool OutputFiles::finish(std::string* error) {
-  if (!csv_ || !sto_rows_) return false;
-  const bool flushed = std::fclose(csv_) == 0;
-  csv_ = nullptr;
-  const bool flushed_rows = std::fclose(sto_rows_) == 0;
-  sto_rows_ = nullptr;
-  if (!ok_ || !flushed || !flushed_rows) {
-    if (error) *error = dir_ + ": error: writing the channel files failed";
+  if (!open_) return false;
+  open_ = false;
+  // The CSV and the scratch rows, closed and checked before anything is copied or renamed.
+  if (!sto_rows_.close(error) || !csv_.close(error)) return false;
+  io::PartFile sto;
+  if (!sto.open(dir_ + "/channels.sto", error)) return false;
+  std::string head = "channels\nversion=1\nnRows=" + std::to_string(rows_) +
+                     "\nnColumns=" + std::to_string(channels_.size()) +
+                     "\ninDegrees=yes\nendheader\n";
+  for (size_t i = 0; i < channels_.size(); ++i) head += (i ? "\t" : "") + channels_[i].name;
+  head += '\n';
+  sto.write(head);
+  const std::string rows = sto_rows_.part_path();
+  const int fd = ::open(rows.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) {
+    if (error) *error = rows + ": error: cannot read back: " + std::strerror(errno);
     return false;
   }
-  const std::string rows = dir_ + "/channels.sto.rows.part";
-  const std::string sto_part = dir_ + "/channels.sto.part";
-  {
-    std::ofstream out(sto_part, std::ios::binary | std::ios::trunc);
-    out << "channels\nversion=1\nnRows=" << rows_ << "\nnColumns=" << channels_.size()
-        << "\ninDegrees=yes\nendheader\n";
-    for (size_t i = 0; i < channels_.size(); ++i) out << (i ? "\t" : "") << channels_[i].name;
-    out << '\n';
-    std::ifstream in(rows, std::ios::binary);
-    out << in.rdbuf();
-    if (!out) {
-      if (error) *error = sto_part + ": error: cannot write";
-      return false;
+  std::vector<char> buf(1 << 16);
+  bool read_ok = true;
+  for (;;) {
+    const ssize_t n = ::read(fd, buf.data(), buf.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      read_ok = false;
+      if (error) *error = rows + ": error: cannot read back: " + std::strerror(errno);
     }
+    if (n <= 0) break;
+    sto.write(buf.data(), static_cast<size_t>(n));
   }
-  std::error_code ec;
-  std::filesystem::remove(rows, ec);
-  return rename_part(dir_ + "/channels.csv.part", dir_ + "/channels.csv", error) &&
-         rename_part(sto_part, dir_ + "/channels.sto", error);
+  ::close(fd);
+  ::unlink(rows.c_str());
+  if (!read_ok || !sto.close(error)) return false;
+  // Renamed only when both are complete: channels.sto first, channels.csv last.
+  return sto.commit(error) && csv_.commit(error);
 }
 
 bool write_file_atomically(const std::string& path, const std::string& text, std::string* error) {
-  const std::string part = path + ".part";
-  {
-    std::ofstream out(part, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out) {
-      if (error) *error = part + ": error: cannot write";
-      return false;
-    }
-  }
-  return rename_part(part, path, error);
+  return io::write_file_safely(path, text, error);
 }
 
 std::string fnv1a64(const std::string& bytes) {

@@ -10,10 +10,12 @@
 
 #include "measures_json.hpp"
 #include "progress.hpp"
+#include "run_limits.hpp"
 #include "summary.hpp"
 #include "vibwalk/model/loader.hpp"
 #include "vibwalk/runner/excitation.hpp"
 #include "vibwalk/runner/glob.hpp"
+#include "vibwalk/runner/output_dir.hpp"
 #include "vibwalk/runner/output_files.hpp"
 #include "vibwalk/runner/parameters.hpp"
 #include "vibwalk/runner/run_channels.hpp"
@@ -48,6 +50,7 @@ std::string snapshot_name(double t) {
 }  // namespace
 
 std::optional<PreparedRun> prepare_run(const RunRequest& request, Diagnostics& diag) {
+  if (!check_request_text(request, diag)) return std::nullopt;
   auto scenario = load_scenario(request.scenario_path, diag);
   if (!scenario) return std::nullopt;
   if (!std::filesystem::is_regular_file(scenario->model_file)) {
@@ -98,6 +101,13 @@ std::optional<PreparedRun> prepare_run(const RunRequest& request, Diagnostics& d
     return std::nullopt;
   }
   run.substep = h;
+  for (const std::string& p :
+       {check_step_count(s.duration, h), check_record_rate(s.record.rate, h)})
+    if (!p.empty()) diag.error(s.path, s.simulation_line, p);
+  if (request.video_fps > 0)
+    if (const std::string p = check_video_fps(request.video_fps, h); !p.empty())
+      diag.error("--video", 0, p);
+  if (diag.has_errors()) return std::nullopt;
   run.total_steps = std::max(1L, std::lround(s.duration / h));
   if (std::fabs(s.duration / h - static_cast<double>(run.total_steps)) > 1e-6)
     diag.warning(s.path, s.simulation_line,
@@ -238,16 +248,15 @@ RunResult execute_run(PreparedRun& run, const RunRequest& request, const RunHook
   std::vector<double> activations(muscles.records().size());
 
   const std::string dir = request.out_dir;
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) {
+  OutputLock lock;  // held until summary.json is written
+  std::string error;
+  if (!prepare_output_dir(dir, lock, &error)) {
     r.exit_code = kExitBadInput;
     r.end = RunEnd::failed;
-    r.message = dir + ": error: cannot create the output folder: " + ec.message();
+    r.message = error;
     return r;
   }
   OutputFiles files;
-  std::string error;
   if (!files.open(dir, channels.selected(), &error)) {
     r.exit_code = kExitFailed;
     r.end = RunEnd::failed;
@@ -258,14 +267,24 @@ RunResult execute_run(PreparedRun& run, const RunRequest& request, const RunHook
   std::vector<std::string> snapshots_written;
   std::vector<double> row;
   bool write_ok = true;
+  // False for a row with a non-finite value: it is not written and the run stops (guard).
   auto sample = [&] {
     channels.fill(sim->state(), muscles.records(), row);
-    write_ok = files.write_row(row) && write_ok;
+    if (!files.write_row(row)) {
+      if (!files.non_finite().empty()) {
+        r.end = RunEnd::diverged;
+        r.message = "stopped by the divergence guard at t = " + xml::format_number(sim->time()) +
+                    " s: channel " + files.non_finite() + " is not finite";
+        return false;
+      }
+      write_ok = false;
+    }
     if (study) {
       for (size_t i = 0; i < activations.size(); ++i)
         activations[i] = muscles.records()[i].update.activation;
       study->add(sim->state(), activations);
     }
+    return true;
   };
 
   // Frames: snapshots at the substep nearest each time; video frame k at substep
@@ -309,7 +328,9 @@ RunResult execute_run(PreparedRun& run, const RunRequest& request, const RunHook
     }
     if (video && !renderer_failed) {
       const double per_frame = 1.0 / (request.video_fps * h);
-      while (std::lround(static_cast<double>(next_frame) * per_frame) <= step) {
+      // Bounded: at most one frame per substep (check_video_fps), and the stop flag.
+      while (std::lround(static_cast<double>(next_frame) * per_frame) <= step &&
+             !(hooks.should_stop && hooks.should_stop())) {
         if (!renderer->video_frame(ctx, &error)) {
           frame_warning("video frame: " + error);
           video = false;
@@ -321,9 +342,9 @@ RunResult execute_run(PreparedRun& run, const RunRequest& request, const RunHook
   };
 
   Progress progress(hooks.progress, hooks.progress_is_terminal, run.scenario.duration);
-  sample();
-  frames_due(0);
-  for (long step = 1; step <= run.total_steps; ++step) {
+  const bool first_row = sample();
+  if (first_row) frames_due(0);
+  for (long step = 1; first_row && step <= run.total_steps; ++step) {
     if ((hooks.should_stop && hooks.should_stop()) ||
         (hooks.stop_at >= 0 && sim->time() >= hooks.stop_at - 0.5 * h)) {
       r.end = RunEnd::interrupted;
@@ -341,7 +362,7 @@ RunResult execute_run(PreparedRun& run, const RunRequest& request, const RunHook
       r.message = "t = " + xml::format_number(sim->time()) + " s: " + e.what();
       break;
     }
-    if (step % run.record_every == 0) sample();
+    if (step % run.record_every == 0 && !sample()) break;
     frames_due(step);
     progress.update(sim->time());
   }

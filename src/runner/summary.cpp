@@ -78,7 +78,9 @@ std::string summary_json(const SummaryInput& in) {
   p["parameters"] = params;
   p["resolved_model"] = json::parse(describe_json(run.model), nullptr, false);
   j["provenance"] = p;
-  return j.dump(2) + "\n";
+  // Every text in it was checked as UTF-8 (inputs at load, the request up front); should
+  // one slip through, it is written with U+FFFD rather than ending the run with a throw.
+  return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace vibwalk::runner

@@ -203,15 +203,14 @@ TEST(StandingMeasures, ApparentMassOfAForceLaggingThePlatform) {
   EXPECT_NEAR(r.apparent_mass[0].phase_deg, -30, 1e-7);
 }
 
-TEST(StandingMeasures, UnknownSegmentThrows) {
+TEST(StandingMeasures, UnknownSegmentIsSkippedAndNamed) {
   MeasureOptions o;
-  o.segments = {"pelvis"};
-  try {
-    StandingMeasures meas(deleva(), o);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "measures: unknown segment 'pelvis'");
-  }
+  o.segments = {"pelvis", "head", "neck_x"};
+  StandingMeasures meas(deleva(), o);
+  const StandingSummary r = meas.summary();
+  ASSERT_EQ(r.segments.size(), 1u);
+  EXPECT_EQ(r.segments[0].name, "head");
+  EXPECT_EQ(r.missing_segments, (std::vector<std::string>{"pelvis", "neck_x"}));
 }
 
 }  // namespace

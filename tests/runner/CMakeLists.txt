@@ -3,11 +3,12 @@ vibwalk_add_test(runner_tests
   test_parameters.cpp
   test_run.cpp
   test_controller_spec.cpp
+  test_output_dir.cpp
 )
 target_link_libraries(runner_tests PRIVATE vibwalk_runner nlohmann_json::nlohmann_json)
 
-vibwalk_add_test(runner_cli_tests test_run_cli.cpp)
-target_link_libraries(runner_cli_tests PRIVATE nlohmann_json::nlohmann_json)
+vibwalk_add_test(runner_cli_tests test_run_cli.cpp test_robust_cli.cpp)
+target_link_libraries(runner_cli_tests PRIVATE vibwalk_runner nlohmann_json::nlohmann_json)
 target_compile_definitions(runner_cli_tests PRIVATE VIBWALK_RUN="$<TARGET_FILE:vibwalk-run>")
 add_dependencies(runner_cli_tests vibwalk-run)
 

@@ -9,35 +9,19 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "runner_fixture.hpp"
+#include "cli_fixture.hpp"
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
+using Result = vibwalk::test::CliResult;
 
 Result run(const std::string& args) {
-  const std::string dir = ::testing::TempDir();
-  // Per test and process: ctest -j runs the tests of this file at the same time.
-  const std::string tag =
-      std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-      std::to_string(getpid());
-  const std::string out = dir + "/run_cli_" + tag + ".out", err = dir + "/run_cli_" + tag + ".err";
-  const std::string cmd = std::string(VIBWALK_RUN) + " " + args + " >" + out + " 2>" + err;
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = vibwalk::test::slurp(out);
-  r.err = vibwalk::test::slurp(err);
-  return r;
+  return vibwalk::test::run_cli(args);
 }
 
 std::string scenario(const std::string& name, const std::string& simulation,
                      const std::string& body) {
-  const std::string dir = vibwalk::test::temp_dir(name);
-  return vibwalk::test::write_file(dir + "/s.xml", vibwalk::test::scenario_xml(simulation, body));
+  return vibwalk::test::cli_scenario(name, simulation, body);
 }
 
 const char* kFew = "  <record rate=\"200\" channels=\"com.* VAS_L.* grf.*\"/>\n";
@@ -112,8 +96,9 @@ TEST(RunCli, ArgumentErrors) {
             "--help for usage)\n");
   r = run("/nonexistent/s.xml --out /tmp/x");
   EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(vibwalk::test::errors_only(r.err),
-            "/nonexistent/s.xml: error: cannot open the scenario file\n");
+  EXPECT_EQ(
+      vibwalk::test::errors_only(r.err),
+      "/nonexistent/s.xml: error: cannot open the scenario file: No such file or directory\n");
 }
 
 TEST(RunCli, GuardExitsThreeAndStopAfterExits130) {

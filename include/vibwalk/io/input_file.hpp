@@ -11,7 +11,7 @@
 namespace vibwalk::io {
 
 /// The largest input file read [bytes]: 64 MiB. The largest bundled input (a model) is
-/// under 100 kB; a platform or excitation CSV at 1 kHz for an hour is about 40 MB.
+/// 24 kB; 64 MiB holds 3.5 million CSV rows "t,z" of 19 bytes (58 min at 1 kHz).
 constexpr std::size_t kMaxInputBytes = std::size_t{64} << 20;
 
 /// Why a file was not read: `line` > 0 for invalid UTF-8 (1-based), else 0; `message`

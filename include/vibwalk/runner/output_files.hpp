@@ -2,13 +2,15 @@
 // header line of names) and the rows of DIR/channels.sto (OpenSim storage, tab-separated),
 // renamed to channels.csv and channels.sto by finish(). Numbers are the shortest decimal
 // text that reads back as the same double (std::to_chars). Also min, max and final value
-// of every channel for summary.json.
+// of every channel for summary.json. Every file goes through io::PartFile (created new,
+// never through a symlink, checked and renamed); a row with a non-finite value is never
+// written.
 #pragma once
 
-#include <cstdio>
 #include <string>
 #include <vector>
 
+#include "vibwalk/io/part_file.hpp"
 #include "vibwalk/sim/channels.hpp"
 
 namespace vibwalk::runner {
@@ -20,14 +22,16 @@ struct ChannelStats {
 class OutputFiles {
  public:
   OutputFiles() = default;
-  ~OutputFiles();
   OutputFiles(const OutputFiles&) = delete;
   OutputFiles& operator=(const OutputFiles&) = delete;
 
   /// Opens DIR/channels.csv.part and DIR/channels.sto.rows.part and writes the CSV header.
   bool open(const std::string& dir, const std::vector<Channel>& channels, std::string* error);
-  /// One sample (values in channel order, time first).
+  /// One sample (values in channel order, time first). A row with a NaN or an infinity is
+  /// not written: false, and non_finite() names the first such channel.
   bool write_row(const std::vector<double>& values);
+  /// "VAS_L.f_pe = inf" for the last refused row ("" if none).
+  const std::string& non_finite() const { return non_finite_; }
   long rows() const { return rows_; }
   const std::vector<ChannelStats>& stats() const { return stats_; }
   /// Closes the streams; writes DIR/channels.sto.part (header with nRows, then the rows);
@@ -37,15 +41,16 @@ class OutputFiles {
  private:
   std::string dir_;
   std::vector<Channel> channels_;
-  std::FILE* csv_ = nullptr;
-  std::FILE* sto_rows_ = nullptr;
+  io::PartFile csv_, sto_rows_;
+  bool open_ = false;
+  std::string non_finite_;
   std::string line_;
   long rows_ = 0;
   bool ok_ = true;
   std::vector<ChannelStats> stats_;
 };
 
-/// Writes `text` to `path`.part and renames it to `path`.
+/// Writes `text` to `path`.part and renames it to `path` (io::write_file_safely).
 bool write_file_atomically(const std::string& path, const std::string& text, std::string* error);
 
 /// FNV-1a 64-bit hash of a file's bytes as 16 hex digits ("" if it cannot be read).

@@ -1,7 +1,6 @@
 #include "vibwalk/sim/measures/standing_measures.hpp"
 
 #include <cmath>
-#include <stdexcept>
 
 namespace vibwalk::measures {
 
@@ -29,7 +28,10 @@ StandingMeasures::StandingMeasures(const Model& model, MeasureOptions options)
   for (const auto& name : opt_.segments) {
     SegmentAcc a;
     a.index = model_.segment_index(name);
-    if (a.index < 0) throw std::invalid_argument("measures: unknown segment '" + name + "'");
+    if (a.index < 0) {  // a model named otherwise: that segment is not measured, and said so
+      missing_.push_back(name);
+      continue;
+    }
     for (double f : opt_.frequencies) {
       a.fit_z.emplace_back(f);
       a.fit_acc.emplace_back(f);
@@ -151,6 +153,7 @@ StandingSummary StandingMeasures::summary() const {
   o.fell = fall_time_ >= 0;
   o.fall_time = fall_time_;
   o.fall_reason = fall_reason_;
+  o.missing_segments = missing_;
   return o;
 }
 

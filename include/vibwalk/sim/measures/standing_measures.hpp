@@ -89,12 +89,13 @@ struct StandingSummary {
   bool fell = false;
   double fall_time = -1;  ///< [s] first sample that fell (-1: none)
   std::string fall_reason;
+  /// MeasureOptions::segments the model has no segment for: not measured.
+  std::vector<std::string> missing_segments;
 };
 
 class StandingMeasures {
  public:
-  /// Throws std::invalid_argument for an unknown segment name:
-  /// "measures: unknown segment 'pelvis'".
+  /// A segment name the model does not have is skipped (summary().missing_segments).
   StandingMeasures(const Model& model, MeasureOptions options = {});
 
   /// One sample. `activations` indexed like Model::muscles (empty: none recorded).
@@ -126,6 +127,7 @@ class StandingMeasures {
   double t_first_ = 0, t_last_ = 0;
   double fall_time_ = -1;
   std::string fall_reason_;
+  std::vector<std::string> missing_;
 };
 
 }  // namespace vibwalk::measures

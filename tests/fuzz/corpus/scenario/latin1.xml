@@ -1,0 +1,1 @@
+<vibwalk_scenario name="café"/>
