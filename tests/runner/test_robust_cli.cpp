@@ -169,7 +169,9 @@ TEST(RobustCli, AFileSizeLimitFailsTheRunInsteadOfCuttingAFile) {
   EXPECT_NE(r.err.find(": error: cannot write: File too large"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out + "/channels.csv"));
   EXPECT_FALSE(fs::exists(out + "/channels.sto"));
-  if (fs::exists(out + "/summary.json")) EXPECT_EQ(summary(out)["complete"], false);
+  if (fs::exists(out + "/summary.json")) {
+    EXPECT_EQ(summary(out)["complete"], false);
+  }
 }
 
 TEST(RobustCli, InvalidUtf8IsRefusedAtLoad) {

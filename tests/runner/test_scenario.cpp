@@ -193,7 +193,7 @@ TEST(Scenario, BadInputMessages) {
                     "  <excitations>\n    <excitation muscle=\"VAS_L\" kind=\"csv\" "
                     "file=\"/nonexistent/e.csv\"/>\n  </excitations>\n"),
        "s.xml:5: error: cannot read the excitation CSV: /nonexistent/e.csv: error: cannot open "
-       "the CSV file\n"},
+       "the CSV file: No such file or directory\n"},
       {scenario_xml(sim, "  <platform motion=\"wobble\"/>\n"),
        "s.xml:4: error: attribute 'motion' of <platform> must be still, sine, sines, csv or none, "
        "got "
