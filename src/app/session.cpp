@@ -4,10 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 
+#include "vibwalk/io/input_file.hpp"
 #include "vibwalk/model/diagnostics.hpp"
 #include "vibwalk/model/loader.hpp"
 #include "vibwalk/render/scene_builder.hpp"
@@ -20,8 +20,10 @@ namespace {
 
 /// True if the file's root element is <vibwalk_scenario>.
 bool looks_like_scenario(const std::string& path) {
-  std::ifstream in(path);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Bounded and regular files only (a folder, a FIFO, /dev/zero): load_model reports why.
+  const auto read = io::read_input_file(path, "file", nullptr);
+  if (!read) return false;
+  const std::string& text = *read;
   // The root element's name: skip the declaration, comments (which may hold '<') and
   // other <! ... > or <? ... ?> parts before it.
   size_t at = 0;
@@ -140,6 +142,7 @@ bool Session::load(const std::string& path) {
       if (table.model_changed()) {
         check_model(*model, sc->model_file, diag);
         resolve_model(*model);
+        check_resolved_model(*model, sc->model_file, diag);  // an overflowing <set>
       }
     }
     if (diag.has_errors() || !runner::resolve_against_model(*sc, *model, diag)) {

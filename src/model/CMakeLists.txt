@@ -1,5 +1,6 @@
 add_library(vibwalk_model STATIC
   check.cpp
+  check_resolved.cpp
   describe.cpp
   diagnostics.cpp
   kinematics.cpp

@@ -465,6 +465,7 @@ std::optional<Model> load_model_from_string(const std::string& text, const std::
   check_model(*m, path, diag);
   if (parse_errors || diag.has_errors()) return std::nullopt;
   resolve_model(*m);
+  if (!check_resolved_model(*m, path, diag)) return std::nullopt;
   for (const auto& mu : m->muscles)
     if (mu.l_slack_from_geometry && !(mu.l_slack > 0))
       diag.error(path, mu.line,

@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <stdexcept>
 
 #include "measures_json.hpp"
 #include "progress.hpp"
@@ -84,6 +85,7 @@ std::optional<PreparedRun> prepare_run(const RunRequest& request, Diagnostics& d
     check_model(m, m.source_path, diag);
     if (diag.has_errors()) return std::nullopt;
     resolve_model(m);
+    check_resolved_model(m, m.source_path, diag);
     for (const auto& mu : m.muscles)
       if (!(mu.l_slack > 0))
         diag.error(m.source_path, mu.line,
@@ -424,7 +426,17 @@ int run_scenario(const RunRequest& request, const RunHooks& hooks, std::ostream&
   auto run = prepare_run(request, diag);
   err << diag.format();
   if (!run) return kExitBadInput;
-  const RunResult r = execute_run(*run, request, hooks);
+  RunResult r;
+  try {
+    r = execute_run(*run, request, hooks);
+  } catch (const std::exception& e) {
+    // Last defence: a value no check caught made a constructor throw (std::invalid_argument
+    // from the muscle or controller set-up: bad input). Nothing half-written stays: the
+    // .part files are removed as they unwind.
+    const bool bad_input = dynamic_cast<const std::invalid_argument*>(&e) != nullptr;
+    err << request.scenario_path << ": error: " << e.what() << "\n";
+    return bad_input ? kExitBadInput : kExitFailed;
+  }
   if (r.exit_code == kExitBadInput) {
     err << r.message << "\n";
     return r.exit_code;

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -48,11 +50,37 @@ TEST(Png, RoundTripKeepsEveryPixelAndLeavesNoPartFile) {
 TEST(Png, BadPathAndBadImageAreReported) {
   std::string error;
   EXPECT_FALSE(write_png("/nonexistent_dir_vibwalk/x.png", test_image(2, 2, 0), &error));
-  EXPECT_EQ(error, "/nonexistent_dir_vibwalk/x.png.part: cannot write PNG");
+  EXPECT_EQ(error,
+            "/nonexistent_dir_vibwalk/x.png.part: error: cannot create: No such file or directory");
   Image empty;
   EXPECT_FALSE(write_png("/tmp/x.png", empty, &error));
   EXPECT_EQ(error, "/tmp/x.png: image has no pixels or a wrong buffer size");
   EXPECT_FALSE(read_png("/nonexistent_dir_vibwalk/x.png", &error).has_value());
+}
+
+TEST(Png, ACutShortPngIsAFailureAndNotLeftBehind) {
+  // A file-size limit as a full disk: the PNG (about 64 kB of noise) does not fit in 16 kB.
+  const fs::path dir = fresh_dir("png_limit");
+  fs::create_directories(dir);
+  Image noise = test_image(128, 128, 0);
+  std::uint32_t x = 12345;
+  for (auto& b : noise.rgba) b = std::uint8_t((x = x * 1664525u + 1013904223u) >> 24);
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit old{};
+  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old), 0);
+  rlimit small = old;
+  small.rlim_cur = 16384;
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+  const std::string path = (dir / "a.png").string();
+  std::string error;
+  const bool ok = write_png(path, noise, &error);
+  setrlimit(RLIMIT_FSIZE, &old);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_FALSE(ok);
+  EXPECT_EQ(error, path + ".part: error: cannot write: File too large");
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_FALSE(fs::exists(path + ".part"));
+  fs::remove_all(dir);
 }
 
 TEST(FrameSequence, NumberedFramesAndVideoSkippedWithoutFfmpeg) {

@@ -28,4 +28,9 @@ void resolve_model(Model& model);
 /// public so that code-built models are checked the same way. Call resolve_model after.
 void check_model(Model& model, const std::string& path, Diagnostics& diag);
 
+/// After resolve_model: every resolved value (lengths, masses, inertias, pivots, muscle
+/// constants and paths) is finite, else an error for the first that is not ("segment
+/// 'head': the inertia is 'inf inf inf' after scaling ..."). False on an error.
+bool check_resolved_model(const Model& model, const std::string& path, Diagnostics& diag);
+
 }  // namespace vibwalk
