@@ -19,7 +19,7 @@ report() {  # report CASE EXIT STDERR-FILE OUT-DIR
   local what
   what="$(grep -m1 -E 'error:|vibwalk-run: (finished|diverged|interrupted|failed)' "$3" | cut -c1-150)"
   local complete=""
-  [ -f "$4/summary.json" ] && complete=" complete=$(grep -m1 '"complete"' "$4/summary.json" | tr -dc 'truefals')"
+  [ -f "$4/summary.json" ] && complete=" complete=$(grep -m1 -o '"complete": [a-z]*' "$4/summary.json" | cut -d' ' -f2)"
   local nan=""
   [ -f "$4/channels.csv" ] && grep -qiE 'nan|inf' "$4/channels.csv" && nan=" NON-FINITE IN CSV"
   printf '%s | %s | %s%s%s\n' "$1" "$2" "${what/$work\//}" "$complete" "$nan"

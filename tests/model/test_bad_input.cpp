@@ -240,20 +240,20 @@ TEST(BadInput, BothPathKindsLoadAndTheAttributeChoosesOne) {
   EXPECT_EQ(model_to_xml(*again), model_to_xml(*m));
 }
 
-TEST(BadInput, InvalidUtf8NamesStillDescribe) {
-  // Found by the fuzzer: describe_json threw on a segment name that is not UTF-8.
-  bool ok = false;
+TEST(BadInput, InvalidUtf8IsRefusedAtLoadAndStillDescribes) {
+  // Found by the fuzzer: describe_json threw on a segment name that is not UTF-8. Such
+  // text is now refused at load, with its line (issue 20).
   const std::string xml = model_with(6,
                                      "    <segment name=\"th\xffigh\" length=\"0.4\" "
                                      "mass_fraction=\"0.5\" gyration=\"0.3 0.15 0.3\"/>");
   Diagnostics diag;
-  const auto m = load_model_from_string(xml, "m.xml", diag);
-  ok = m.has_value();
-  EXPECT_FALSE(ok);  // the joint names "thigh", which no longer exists
-  std::string xml2 = model_with(2, "<vibwalk_model name=\"mini\xfe\">");
+  EXPECT_FALSE(load_model_from_string(xml, "m.xml", diag).has_value());
+  EXPECT_EQ(diag.format(), "m.xml:6: error: the file is not valid UTF-8 (byte 0xff)\n");
+  // A model built in code with such a name still describes (U+FFFD in its place).
   Diagnostics diag2;
-  const auto m2 = load_model_from_string(xml2, "m.xml", diag2);
+  auto m2 = load_model_from_string(model_with(0, ""), "m.xml", diag2);
   ASSERT_TRUE(m2);
+  m2->name = "mini\xfe";
   std::string json;
   EXPECT_NO_THROW(json = describe_json(*m2));
   EXPECT_NE(json.find("\"model\": \"mini\xef\xbf\xbd\""), std::string::npos);

@@ -174,6 +174,23 @@ TEST(RobustCli, AFileSizeLimitFailsTheRunInsteadOfCuttingAFile) {
   }
 }
 
+TEST(RobustCli, AValueThatOverflowsWhenScaledIsBadInput) {
+  // 1e300 m is a valid number as written; the inertias it scales to are not.
+  const std::string s = short_scenario("rb_overflow");
+  const std::string out = vibwalk::test::temp_dir("rb_overflow_out") + "/run";
+  const auto r = run_cli(s + " --out " + out + " --set subject.height=1e300");
+  EXPECT_EQ(r.code, 2);
+  const std::string model = slurp(vibwalk::test::model_path());
+  const std::string before = model.substr(0, model.find("<segment name=\"sacrum\""));
+  const auto line = std::count(before.begin(), before.end(), '\n') + 1;
+  EXPECT_EQ(vibwalk::test::errors_only(r.err),
+            vibwalk::test::model_path() + ":" + std::to_string(line) +
+                ": error: segment 'sacrum': the inertia is 'inf inf inf' after scaling to the "
+                "subject and the overrides (the values as written are within range; their "
+                "product is not)\n");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(RobustCli, InvalidUtf8IsRefusedAtLoad) {
   const std::string s = short_scenario("rb_utf8");
   const std::string out = vibwalk::test::temp_dir("rb_utf8_out") + "/run";
