@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The red-team cases of docs/testing.md "Red team": each runs vibwalk-run once, hostile or
 # hurried, and prints one line: case | exit code | what held (the first error line, or
-# the run's end). About 40 short runs, under a minute on 2 cores.
+# the run's end). 33 cases, about a minute on 2 cores.
 # Usage: scripts/robustness/red_team.sh   (after scripts/build.sh)
 set -uo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
