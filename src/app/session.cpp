@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "vibwalk/io/input_file.hpp"
 #include "vibwalk/model/diagnostics.hpp"
 #include "vibwalk/model/number_format.hpp"
 #include "vibwalk/render/scene_builder.hpp"

@@ -2,8 +2,10 @@
 # Runs come from the setup layer (src/setup). No GL: frames come through the FrameRenderer
 # interface (vibwalk-run gives an OSMesa one).
 add_library(vibwalk_runner STATIC
+  output_dir.cpp
   output_files.cpp
   run.cpp
+  run_limits.cpp
   summary.cpp
   measures_json.cpp
 )

@@ -7,10 +7,13 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <stdexcept>
 
 #include "measures_json.hpp"
 #include "progress.hpp"
 #include "summary.hpp"
+#include "run_limits.hpp"
+#include "vibwalk/runner/output_dir.hpp"
 #include "vibwalk/runner/output_files.hpp"
 #include "vibwalk/setup/run.hpp"
 #include "vibwalk/sim/sample_observer.hpp"
@@ -51,6 +54,7 @@ class FileWriter : public SampleObserver {
 }  // namespace
 
 std::shared_ptr<const setup::RunSetup> prepare_run(const RunRequest& request, Diagnostics& diag) {
+  if (!check_request_text(request, diag)) return nullptr;
   setup::SetupRequest sr;
   sr.path = request.scenario_path;
   for (const std::string& a : request.sets) {
@@ -62,7 +66,13 @@ std::shared_ptr<const setup::RunSetup> prepare_run(const RunRequest& request, Di
   }
   if (diag.has_errors()) return nullptr;
   sr.snapshot_times = request.snapshot_times;
-  return setup::compile(sr, diag);
+  auto setup = setup::compile(sr, diag);
+  if (setup && request.video_fps > 0)
+    if (const std::string p = check_video_fps(request.video_fps, setup->substep); !p.empty()) {
+      diag.error("--video", 0, p);
+      return nullptr;
+    }
+  return setup;
 }
 
 RunResult execute_run(std::shared_ptr<const setup::RunSetup> setup, const RunRequest& request,
@@ -82,16 +92,15 @@ RunResult execute_run(std::shared_ptr<const setup::RunSetup> setup, const RunReq
   const RecordChannels& channels = run->channels();
 
   const std::string dir = request.out_dir;
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) {
+  OutputLock lock;  // held until summary.json is written
+  std::string error;
+  if (!prepare_output_dir(dir, lock, &error)) {
     r.exit_code = kExitBadInput;
     r.end = RunEnd::failed;
-    r.message = dir + ": error: cannot create the output folder: " + ec.message();
+    r.message = error;
     return r;
   }
   OutputFiles files;
-  std::string error;
   if (!files.open(dir, channels.selected(), &error)) {
     r.exit_code = kExitFailed;
     r.end = RunEnd::failed;
@@ -144,7 +153,9 @@ RunResult execute_run(std::shared_ptr<const setup::RunSetup> setup, const RunReq
     }
     if (video && !renderer_failed) {
       const double per_frame = 1.0 / (request.video_fps * h);
-      while (std::lround(static_cast<double>(next_frame) * per_frame) <= step) {
+      // Bounded: at most one frame per substep (check_video_fps), and the stop flag.
+      while (std::lround(static_cast<double>(next_frame) * per_frame) <= step &&
+             !(hooks.should_stop && hooks.should_stop())) {
         if (!renderer->video_frame(ctx, &error)) {
           frame_warning("video frame: " + error);
           video = false;
@@ -156,9 +167,19 @@ RunResult execute_run(std::shared_ptr<const setup::RunSetup> setup, const RunReq
   };
 
   Progress progress(hooks.progress, hooks.progress_is_terminal, setup->duration());
+  // A sample with a non-finite value is never written: the run stops as the guard would.
+  auto non_finite_stop = [&] {
+    r.end = RunEnd::diverged;
+    r.message = "stopped by the divergence guard at t = " + xml::format_number(sim->time()) +
+                " s: channel " + run->non_finite() + " is not finite";
+  };
   run->begin();
-  frames_due(0);
-  for (long step = 1; step <= setup->total_steps; ++step) {
+  const bool first_row = run->non_finite().empty();
+  if (first_row)
+    frames_due(0);
+  else
+    non_finite_stop();
+  for (long step = 1; first_row && step <= setup->total_steps; ++step) {
     if ((hooks.should_stop && hooks.should_stop()) ||
         (hooks.stop_at >= 0 && sim->time() >= hooks.stop_at - 0.5 * h)) {
       r.end = RunEnd::interrupted;
@@ -167,6 +188,10 @@ RunResult execute_run(std::shared_ptr<const setup::RunSetup> setup, const RunReq
     }
     try {
       if (!run->step()) {
+        if (!run->non_finite().empty()) {
+          non_finite_stop();
+          break;
+        }
         r.end = RunEnd::diverged;
         r.message = "stopped by the divergence guard at " + sim->stop_message();
         break;
@@ -255,7 +280,17 @@ int run_scenario(const RunRequest& request, const RunHooks& hooks, std::ostream&
   auto setup = prepare_run(request, diag);
   err << diag.format();
   if (!setup) return kExitBadInput;
-  const RunResult r = execute_run(setup, request, hooks);
+  RunResult r;
+  try {
+    r = execute_run(setup, request, hooks);
+  } catch (const std::exception& e) {
+    // Last defence: a value no check caught made a constructor throw (std::invalid_argument
+    // from the muscle or controller set-up: bad input). Nothing half-written stays: the
+    // .part files are removed as they unwind.
+    const bool bad_input = dynamic_cast<const std::invalid_argument*>(&e) != nullptr;
+    err << request.scenario_path << ": error: " << e.what() << "\n";
+    return bad_input ? kExitBadInput : kExitFailed;
+  }
   if (r.exit_code == kExitBadInput) {
     err << r.message << "\n";
     return r.exit_code;

@@ -15,6 +15,7 @@ add_library(vibwalk_setup STATIC
   scenario_loader.cpp
   scenario_resolve.cpp
   run.cpp
+  run_limits.cpp
 )
 target_include_directories(vibwalk_setup PUBLIC "${PROJECT_SOURCE_DIR}/include"
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/src/model")

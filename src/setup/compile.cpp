@@ -9,6 +9,7 @@
 #include "vibwalk/model/names.hpp"
 #include "vibwalk/setup/file_kind.hpp"
 #include "vibwalk/setup/parameters.hpp"
+#include "vibwalk/setup/run_limits.hpp"
 #include "vibwalk/setup/run_setup.hpp"
 #include "vibwalk/sim/record_channels.hpp"
 #include "xml_reader.hpp"
@@ -54,6 +55,7 @@ bool apply_overrides(const SetupRequest& request, Scenario& s, Model& m, Diagnos
       diag.error(who, 0, "the model after the overrides: " + d.message);
   if (diag.has_errors()) return false;
   resolve_model(m);
+  check_resolved_model(m, m.source_path, diag);
   for (const auto& mu : m.muscles)
     if (!(mu.l_slack > 0))
       diag.error(who, 0,
@@ -66,6 +68,9 @@ bool apply_overrides(const SetupRequest& request, Scenario& s, Model& m, Diagnos
 bool time_grid(const SetupRequest& request, RunSetup& r, Diagnostics& diag) {
   const Scenario& s = r.scenario;
   const double h = r.substep;
+  for (const std::string& p : {check_step_count(s.duration, h), check_record_rate(s.record.rate, h)})
+    if (!p.empty()) diag.error(s.path, s.simulation_line, p);
+  if (diag.has_errors()) return false;
   r.total_steps = std::max(1L, std::lround(s.duration / h));
   if (std::fabs(s.duration / h - static_cast<double>(r.total_steps)) > 1e-6)
     diag.warning(s.path, s.simulation_line,

@@ -1,13 +1,14 @@
 #include "vibwalk/setup/file_kind.hpp"
 
-#include <fstream>
-#include <iterator>
+#include "vibwalk/io/input_file.hpp"
 
 namespace vibwalk::setup {
 
 bool is_scenario_file(const std::string& path) {
-  std::ifstream in(path);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Bounded and regular files only (a folder, a FIFO, /dev/zero): the loader reports why.
+  const auto read = io::read_input_file(path, "file", nullptr);
+  if (!read) return false;
+  const std::string& text = *read;
   // The root element's name: skip the declaration, comments (which may hold '<') and
   // other <! ... > or <? ... ?> parts before it.
   size_t at = 0;

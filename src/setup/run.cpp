@@ -1,6 +1,7 @@
 #include "vibwalk/setup/run.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "xml_reader.hpp"
 
@@ -80,9 +81,17 @@ const std::vector<double>& Run::current_row() {
   return row_;
 }
 
-void Run::record() {
-  const Sample s{sim_->steps(), sim_->state(), muscles_->records(), current_row()};
+bool Run::record() {
+  if (!non_finite_.empty()) return false;
+  const std::vector<double>& row = current_row();
+  for (size_t i = 0; i < row.size(); ++i)
+    if (!std::isfinite(row[i])) {
+      non_finite_ = channels_.selected()[i].name;
+      return false;
+    }
+  const Sample s{sim_->steps(), sim_->state(), muscles_->records(), row};
   for (SampleObserver* o : observers_) o->on_sample(s);
+  return true;
 }
 
 void Run::change_platform(std::shared_ptr<const RunSetup> setup) {
@@ -98,8 +107,7 @@ void Run::begin() {
 bool Run::step() {
   if (!sim_->step()) return false;
   if (measures_) measures_->add_substep(sim_->state());
-  if (sim_->steps() % setup_->record_every == 0) record();
-  return true;
+  return sim_->steps() % setup_->record_every != 0 || record();
 }
 
 bool Run::fell() const {

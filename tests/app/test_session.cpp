@@ -167,7 +167,7 @@ TEST(Session, PlatformSettingsReachTheSimulation) {
   EXPECT_FALSE(s.apply_platform());
   EXPECT_EQ(s.errors(),
             "window: error: key 'platform.file': /nonexistent_vibwalk/motion.csv: error: cannot "
-            "open platform motion file");
+            "open the platform motion file: No such file or directory");
   EXPECT_EQ(s.platform().waveform, Waveform::sine);  // back to what runs
   EXPECT_NEAR(s.simulation().time(), 0.1, 1e-12);
 }

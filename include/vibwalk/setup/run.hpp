@@ -55,11 +55,14 @@ class Run {
   /// The initial state (t = 0): the measures' first substep and every observer's first
   /// sample (the t = 0 row). Call once, before the first step().
   void begin();
-  /// Records the current state now: every observer gets it.
-  void record();
+  /// Records the current state now: every observer gets it, unless a selected channel is
+  /// not finite (then nobody gets it, non_finite() names the channel and false).
+  bool record();
   /// One substep; records a sample every record_every substeps. False once the guard
-  /// stopped the run (nothing recorded then).
+  /// stopped the run, or a sample was not finite (nothing recorded then).
   bool step();
+  /// The first recorded channel whose value was NaN or infinite ("" while none was).
+  const std::string& non_finite() const { return non_finite_; }
   /// The selected channels' values now (time first).
   const std::vector<double>& current_row();
   /// A setup that differs from this run's in its platform motion only (the window's
@@ -84,6 +87,7 @@ class Run {
   std::unique_ptr<MeasuresObserver> measures_;
   std::vector<SampleObserver*> observers_;
   std::vector<double> row_;
+  std::string non_finite_;
 };
 
 }  // namespace vibwalk::setup
