@@ -109,6 +109,10 @@ TEST(Session, ReloadOfABadFileKeepsTheOldModelAndShowsTheMessage) {
   EXPECT_FALSE(s.open(dir + "/none.xml"));
   EXPECT_EQ(s.errors(), dir + "/none.xml: error: cannot open the file");
   EXPECT_EQ(s.model().subject.height, 1.9);
+  // A folder (or a FIFO, /dev/zero) is refused before it is read (issue 20).
+  EXPECT_FALSE(s.open(dir));
+  EXPECT_EQ(s.errors(), dir + ": error: the model file is a folder, not a regular file");
+  EXPECT_EQ(s.model().subject.height, 1.9);
 }
 
 TEST(Session, RescaleChangesTheStandingHeight) {
