@@ -14,12 +14,15 @@
        "<controller>"): every gain it uses, kp [N m/rad], kd [N m s/rad]; these are the
        built-in defaults (pd_default_params()) but for the law and the ankles' kd, written
        out so that a study can see and change them (or --set controller.kind.hip.kp=2000,
-       controller.kp_scale=0.5, ...). The explicit law with ankle kd 1 makes the results
-       independent of the substep: with the implicit-damping law the damping it applies,
-       kd / (1 + h kd m), depends on h, and the sacrum's sway changed by 3.9% between
-       h = 1 and 0.5 ms (0.33% with this law); ankle kd 10 is unstable with the explicit law
-       when a foot unloads (docs/vibration-study.md "Trust"). -->
-  <controller kind="pd_posture" law="explicit_pd" mobility="model" kp_scale="1" kd_scale="1">
+       controller.kp_scale=0.5, ...). Issue 18: the law is limited_damping (the explicit law
+       wherever h kd m < 0.5, m the simulation's mobility, and the damping bounded by
+       0.5 / (h m) above it: stable for every segment at 1 ms, where the explicit law stopped a
+       1.6 m, 55 kg subject at 0.014 s), and gain_scaling="subject" scales every gain from the
+       1.741 m, 73 kg subject they were tuned on to the model's subject (kp with M g H, kd with
+       M H^1.5, docs/posture-control.md "Gains and the subject"); for the default subject
+       the gains are as written. Ankle kd 1 as before (docs/vibration-study.md "Trust"). -->
+  <controller kind="pd_posture" law="limited_damping" mobility="simulation" gain_scaling="subject"
+              kp_scale="1" kd_scale="1">
     <gain kind="lumbar" kp="1500" kd="30"/>
     <gain kind="neck" kp="150" kd="3"/>
     <gain kind="head" kp="60" kd="1"/>

@@ -12,11 +12,11 @@
   <model file="../deleva_male.xml"/>
   <simulation duration="30" substep="0.001" solver="newton_raphson" activation_integrator="exact"/>
   <root mode="free"/>
-  <!-- sol_ta_gain: SOL's force inhibits TA (Geyer & Herr) [-]. The PD part's law and ankle
-       kd are the study base case's (explicit, 1 N m s/rad; standing.xml says why): with the
-       built-in implicit-damping law the sway changed by up to 23% between h = 1 and 0.5 ms. -->
-  <controller kind="reflex" law="explicit_pd" mobility="simulation" kp_scale="1"
-              kd_scale="1" sol_ta_gain="0.3">
+  <!-- sol_ta_gain: SOL's force inhibits TA (Geyer & Herr) [-]. The PD part's law, ankle kd
+       and gain scaling are the study base case's (limited_damping, 1 N m s/rad, scaled with the
+       subject; standing.xml says why). -->
+  <controller kind="reflex" law="limited_damping" mobility="simulation" gain_scaling="subject"
+              kp_scale="1" kd_scale="1" sol_ta_gain="0.3">
     <!-- per muscle type, both sides: S = prestim + force_gain F~(t - delay)
          + length_gain [l~(t - delay) - length_offset]+ + velocity_gain [v~(t - delay)]+,
          F~ = F_SE / F_max, l~ = l_CE / l_opt, v~ = v_CE / l_opt [1/s] (lengthening > 0);

@@ -9,7 +9,8 @@
 namespace vibwalk::runner {
 
 ControllerSpec::ControllerSpec() : pd(pd_default_params()) {
-  pd.muscle_tone = -1;  // the scenario's <excitations> drive the muscles
+  pd.muscle_tone = -1;           // the scenario's <excitations> drive the muscles
+  pd.scale_with_subject = true;  // issue 18: a scenario's gains follow the subject
 }
 
 const char* to_string(GainScope s) {
@@ -32,12 +33,17 @@ const char* to_string(PdLaw law) {
       return "implicit_damping";
     case PdLaw::implicit_pd:
       return "implicit_pd";
+    case PdLaw::exact_damping:
+      return "exact_damping";
+    case PdLaw::limited_damping:
+      return "limited_damping";
   }
   return "?";
 }
 
 std::optional<PdLaw> pd_law_from_string(const std::string& s) {
-  for (PdLaw l : {PdLaw::explicit_pd, PdLaw::implicit_damping, PdLaw::implicit_pd})
+  for (PdLaw l : {PdLaw::explicit_pd, PdLaw::implicit_damping, PdLaw::implicit_pd,
+                  PdLaw::exact_damping, PdLaw::limited_damping})
     if (s == to_string(l)) return l;
   return std::nullopt;
 }

@@ -112,7 +112,10 @@ void ParameterTable::build_controller() {
       "controller.law", "", [&c] { return std::string(to_string(c.pd.law)); },
       [&c](const std::string& t) -> std::string {
         const auto l = pd_law_from_string(t);
-        if (!l) return "must be explicit_pd, implicit_damping or implicit_pd, got '" + t + "'";
+        if (!l)
+          return "must be explicit_pd, implicit_damping, implicit_pd, exact_damping or "
+                 "limited_damping, got '" +
+                 t + "'";
         c.pd.law = *l;
         return "";
       });
@@ -126,6 +129,14 @@ void ParameterTable::build_controller() {
           c.mobility = MobilitySource::simulation;
         else
           return "must be model or simulation, got '" + t + "'";
+        return "";
+      });
+  add(
+      "controller.gain_scaling", "",
+      [&c] { return std::string(c.pd.scale_with_subject ? "subject" : "none"); },
+      [&c](const std::string& t) -> std::string {
+        if (t != "subject" && t != "none") return "must be subject or none, got '" + t + "'";
+        c.pd.scale_with_subject = t == "subject";
         return "";
       });
   add("controller.kp_scale", "-", number_of(c.kp_scale), number_into(c.kp_scale, check_gain));

@@ -164,7 +164,8 @@ class ScenarioParser {
   void parse_controller(const XMLElement* c, Scenario& s) {
     if (!c) return;
     ControllerSpec& spec = s.control;
-    r_.check_attributes(c, {"kind", "law", "mobility", "kp_scale", "kd_scale", "sol_ta_gain"});
+    r_.check_attributes(
+        c, {"kind", "law", "mobility", "gain_scaling", "kp_scale", "kd_scale", "sol_ta_gain"});
     r_.check_children(c, {"gain", "target", "balance", "reflex", "lean", "roll", "com_balance",
                           "frontal_balance"});
     s.controller_line = c->GetLineNum();
@@ -177,8 +178,8 @@ class ScenarioParser {
         spec.pd.law = *l;
       else
         r_.error(c,
-                 "attribute 'law' of <controller> must be explicit_pd, implicit_damping or "
-                 "implicit_pd, got '" +
+                 "attribute 'law' of <controller> must be explicit_pd, implicit_damping, "
+                 "implicit_pd, exact_damping or limited_damping, got '" +
                      *law + "'");
     }
     if (const auto m = r_.text(c, "mobility", false)) {
@@ -188,6 +189,13 @@ class ScenarioParser {
         spec.mobility = MobilitySource::simulation;
       else
         r_.error(c, "attribute 'mobility' of <controller> must be model or simulation, got '" + *m +
+                        "'");
+    }
+    if (const auto g = r_.text(c, "gain_scaling", false)) {
+      if (*g == "subject" || *g == "none")
+        spec.pd.scale_with_subject = *g == "subject";
+      else
+        r_.error(c, "attribute 'gain_scaling' of <controller> must be subject or none, got '" + *g +
                         "'");
     }
     for (const char* a : {"kp_scale", "kd_scale"})

@@ -3,6 +3,7 @@ vibwalk_add_test(runner_tests
   test_parameters.cpp
   test_run.cpp
   test_controller_spec.cpp
+  test_rescaled_standing.cpp
 )
 target_link_libraries(runner_tests PRIVATE vibwalk_runner nlohmann_json::nlohmann_json)
 

@@ -95,8 +95,11 @@ TEST(ControllerSpec, EveryElementReachesTheParameters) {
 TEST(ControllerSpec, BadInputMessages) {
   const std::pair<std::string, std::string> cases[] = {
       {"  <controller kind=\"pd_posture\" law=\"pid\"/>\n",
-       "s.xml:4: error: attribute 'law' of <controller> must be explicit_pd, implicit_damping or "
-       "implicit_pd, got 'pid'\n"},
+       "s.xml:4: error: attribute 'law' of <controller> must be explicit_pd, implicit_damping, "
+       "implicit_pd, exact_damping or limited_damping, got 'pid'\n"},
+      {"  <controller kind=\"pd_posture\" gain_scaling=\"height\"/>\n",
+       "s.xml:4: error: attribute 'gain_scaling' of <controller> must be subject or none, got "
+       "'height'\n"},
       {"  <controller kind=\"pd_posture\" mobility=\"bullet\"/>\n",
        "s.xml:4: error: attribute 'mobility' of <controller> must be model or simulation, got "
        "'bullet'\n"},
@@ -163,8 +166,10 @@ TEST(ControllerSpec, SetKeysShowTheActingGainAndWriteTheirLevel) {
   EXPECT_EQ(t.set("controller.kind.knee.kd", "-1"),
             "key 'controller.kind.knee.kd': must be >= 0, got -1");
   EXPECT_EQ(t.set("controller.law", "pid"),
-            "key 'controller.law': must be explicit_pd, implicit_damping or implicit_pd, got "
-            "'pid'");
+            "key 'controller.law': must be explicit_pd, implicit_damping, implicit_pd, "
+            "exact_damping or limited_damping, got 'pid'");
+  EXPECT_EQ(t.set("controller.gain_scaling", "x"),
+            "key 'controller.gain_scaling': must be subject or none, got 'x'");
   EXPECT_EQ(t.set("controller.mobility", "x"),
             "key 'controller.mobility': must be model or simulation, got 'x'");
   EXPECT_EQ(t.set("controller.kind.hips.kp", "1"),

@@ -1,6 +1,7 @@
 # vibwalk_control: posture controllers (joint PD, Geyer & Herr stance reflexes).
 add_library(vibwalk_control STATIC
   pd_posture.cpp
+  pd_subject_scaling.cpp
   reflex.cpp
 )
 target_include_directories(vibwalk_control PUBLIC "${PROJECT_SOURCE_DIR}/include")

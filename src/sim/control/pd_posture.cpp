@@ -1,10 +1,12 @@
 #include "vibwalk/sim/control/pd_posture.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
 
 #include "vibwalk/model/kinematics.hpp"
+#include "vibwalk/sim/control/pd_subject_scaling.hpp"
 
 #include "vibwalk/sim/muscle_set.hpp"
 #include "vibwalk/sim/simulation.hpp"
@@ -115,7 +117,7 @@ MobilityFn model_mobility(const Model& model) {
 
 PdPostureController::PdPostureController(const Model& model, PdPostureParams params,
                                          MuscleSet* muscles, MobilityFn mobility)
-    : params_(std::move(params)),
+    : params_(pd_scaled_to_subject(std::move(params), model.subject)),
       muscles_(muscles),
       mobility_(std::move(mobility)),
       model_(&model) {
@@ -167,6 +169,14 @@ PdPostureController::PdPostureController(const Model& model, PdPostureParams par
 double PdPostureController::torque(PdLaw law, const PdGains& g, double q, double qdot,
                                    double q_target, double h, double m) {
   if (m <= 0 || law == PdLaw::explicit_pd) return -g.kp * (q - q_target) - g.kd * qdot;
+  if (law == PdLaw::limited_damping)
+    return -g.kp * (q - q_target) - std::min(g.kd, kPdDampingLimit / (h * m)) * qdot;
+  if (law == PdLaw::exact_damping) {
+    // (1 - exp(-x)) / x, by expm1 for small x (1 - x / 2 + ... without cancellation).
+    const double x = h * g.kd * m;
+    const double phi = x > 1e-12 ? -std::expm1(-x) / x : 1.0;
+    return -g.kp * (q - q_target) - g.kd * qdot * phi;
+  }
   if (law == PdLaw::implicit_damping)
     return -g.kp * (q - q_target) - g.kd * qdot / (1.0 + h * g.kd * m);
   return -(g.kp * (q - q_target + h * qdot) + g.kd * qdot) / (1.0 + h * (g.kd + h * g.kp) * m);

@@ -5,6 +5,13 @@
 // the passive moments use it), one of two linearly implicit forms:
 //   implicit_damping: tau = -kp (q - q_target) - kd qdot / (1 + h kd m)   (the default)
 //   implicit_pd:      tau = -(kp (q - q_target + h qdot) + kd qdot) / (1 + h (kd + h kp) m)
+//   exact_damping:    tau = -kp (q - q_target) - kd qdot (1 - exp(-x)) / x,  x = h kd m
+//   limited_damping:  tau = -kp (q - q_target) - min(kd, kPdDampingLimit / (h m)) qdot
+// (limited_damping: the explicit law wherever h kd m < 0.5, the damping of a light segment
+// bounded so that one step never removes more than half its velocity; issue 18.
+// exact_damping: over one step a lone inertia 1/m decays by exactly exp(-h kd m), the
+// continuous damper's decay, so it is stable for every kd and h; issue 18).
+// Gains can follow the subject (scale_with_subject, pd_subject_scaling.hpp).
 // m ignores the contacts, so it is large for a foot even while the foot carries the body:
 // implicit_pd then softens the ankle stiffness (the body falls); implicit_damping only
 // lowers the damping of light, free segments, where the explicit damper is unstable. Gains per
@@ -31,7 +38,11 @@ struct PdGains {
   double kd = 0;  ///< [N m s/rad]
 };
 
-enum class PdLaw { explicit_pd, implicit_damping, implicit_pd };
+enum class PdLaw { explicit_pd, implicit_damping, implicit_pd, exact_damping, limited_damping };
+
+/// limited_damping's bound on h kd m (docs/posture-control.md "The damping limit"): the
+/// explicit law's measured safe rule kd h / I_sim < 0.5 (I_sim = 1/m, Bullet's, standing pose).
+constexpr double kPdDampingLimit = 0.5;
 
 /// Centre-of-mass balance at the ankles (the "ankle strategy"): with d the COM's (x, z)
 /// offset from the centre c of the feet's contact spheres (both feet), relative to its
@@ -72,6 +83,11 @@ struct PdPostureParams {
   double muscle_tone = 0.05;
   /// Per muscle ("SOL_L") tone, wins over muscle_tone.
   std::map<std::string, double> muscle_tone_by_name;
+  /// true: the controller scales every gain above from the gain reference subject to the
+  /// model's subject (pd_scaled_to_subject(), docs/posture-control.md "Gains and the subject").
+  bool scale_with_subject = false;
+  double gain_reference_height = 1.741;  ///< [m] the subject the gains were tuned on
+  double gain_reference_mass = 73.0;     ///< [kg] (the thesis subject, de Leva male)
 };
 
 /// The default per-kind gains (docs/posture-control.md, table "PD gains").
