@@ -1,5 +1,6 @@
 vibwalk_add_test(test_model
   test_anthropometry.cpp
+  test_female.cpp
   test_bad_input.cpp
   test_muscle_geometry.cpp
   test_roundtrip.cpp
