@@ -17,7 +17,7 @@
     <segment name="neck" length="0.0394635" mass_fraction="0.00962536" com="0.5" gyration="0.33 0.318 0.359" radius="0.045" axis="+y"/>
     <segment name="head" length="0.2002" mass_fraction="0.0571746" com="0.5894" com_from="distal" gyration="0.33 0.318 0.359" radius="0.09" axis="+y"/>
     <!-- pelvis half (left), sacrum to hip joint (uniform rod) -->
-    <segment name="hip_l" length="0.15" mass_fraction="0.0334915" com="0.5" gyration="0.289 0.289 0.1" radius="0.05" axis="-z"/>
+    <segment name="hip_l" length="0.09" mass_fraction="0.0334915" com="0.5" gyration="0.289 0.289 0.1" radius="0.05" axis="-z"/>
     <segment name="thigh_l" length="0.3685" mass_fraction="0.1478" com="0.3612" gyration="0.369 0.162 0.364" axis="-y"/>
     <segment name="shank_l" length="0.4323" mass_fraction="0.0481" com="0.4416" gyration="0.271 0.093 0.267" radius="0.05" axis="-y"/>
     <segment name="foot_l" length="0.161871" mass_fraction="0.0115818" com="0.4014" gyration="0.139 0.299 0.279" radius="0.025" axis="+x"/>
@@ -31,7 +31,7 @@
     <segment name="forearm_l" length="0.265381" mass_fraction="0.0138" com="0.4559" gyration="0.261 0.094 0.257" radius="0.035" axis="-y"/>
     <segment name="hand_l" length="0.078" mass_fraction="0.0056" com="0.7474" gyration="0.531 0.335 0.454" radius="0.03" axis="-y"/>
     <!-- pelvis half (right), sacrum to hip joint (uniform rod) -->
-    <segment name="hip_r" length="0.15" mass_fraction="0.0334915" com="0.5" gyration="0.289 0.289 0.1" radius="0.05" axis="+z"/>
+    <segment name="hip_r" length="0.09" mass_fraction="0.0334915" com="0.5" gyration="0.289 0.289 0.1" radius="0.05" axis="+z"/>
     <segment name="thigh_r" length="0.3685" mass_fraction="0.1478" com="0.3612" gyration="0.369 0.162 0.364" axis="-y"/>
     <segment name="shank_r" length="0.4323" mass_fraction="0.0481" com="0.4416" gyration="0.271 0.093 0.267" radius="0.05" axis="-y"/>
     <segment name="foot_r" length="0.161871" mass_fraction="0.0115818" com="0.4014" gyration="0.139 0.299 0.279" radius="0.025" axis="+x"/>
@@ -65,9 +65,9 @@
       <limits flex="0 0" abd="0 0"/>
       <passive stiffness="0" damping="0.1" rest="0 0"/>
     </joint>
-    <!-- Table 10: flexion -40..120, lateral -30..5 (read as abduction) -->
+    <!-- Table 10: flexion -40..120; abduction 45, adduction 30 (AAOS; issue 18) -->
     <joint name="hip_l" type="double_hinge" parent="hip_l" child="thigh_l" axes="+z +x">
-      <limits flex="-40 120" abd="-30 5"/>
+      <limits flex="-40 120" abd="-30 45"/>
       <passive stiffness="0" damping="0.5" rest="0 0"/>
     </joint>
     <!-- Table 10: -180..0 in the thesis' sign = flexion 0..180 -->
@@ -123,9 +123,9 @@
       <limits flex="0 0" abd="0 0"/>
       <passive stiffness="0" damping="0.1" rest="0 0"/>
     </joint>
-    <!-- Table 10: flexion -40..120, lateral -30..5 (read as abduction) -->
+    <!-- Table 10: flexion -40..120; abduction 45, adduction 30 (AAOS; issue 18) -->
     <joint name="hip_r" type="double_hinge" parent="hip_r" child="thigh_r" axes="+z -x">
-      <limits flex="-40 120" abd="-30 5"/>
+      <limits flex="-40 120" abd="-30 45"/>
       <passive stiffness="0" damping="0.5" rest="0 0"/>
     </joint>
     <!-- Table 10: -180..0 in the thesis' sign = flexion 0..180 -->
@@ -260,7 +260,7 @@
     </muscle>
     <muscle name="HAM_L" f_max="3000" l_opt="0.1" v_max="12" l_slack="geometry">
       <path kind="points" reference="hip_l.flex=25 knee_l.flex=0">
-        <origin segment="hip_l" at="-0.0582 -0.06 -0.075"/>
+        <origin segment="hip_l" at="-0.0582 -0.06 -0.045"/>
         <insertion segment="shank_l" at="-0.0487085 0.174448 0"/>
       </path>
       <path kind="joint_angle">
@@ -270,7 +270,7 @@
     </muscle>
     <muscle name="HAM_R" f_max="3000" l_opt="0.1" v_max="12" l_slack="geometry">
       <path kind="points" reference="hip_r.flex=25 knee_r.flex=0">
-        <origin segment="hip_r" at="-0.0582 -0.06 0.075"/>
+        <origin segment="hip_r" at="-0.0582 -0.06 0.045"/>
         <insertion segment="shank_r" at="-0.0487085 0.174448 0"/>
       </path>
       <path kind="joint_angle">
@@ -280,7 +280,7 @@
     </muscle>
     <muscle name="RF_L" f_max="1000" l_opt="0.08" v_max="12" l_slack="geometry">
       <path kind="points" reference="hip_l.flex=10 knee_l.flex=55">
-        <origin segment="hip_l" at="0.0754 0.03 -0.075"/>
+        <origin segment="hip_l" at="0.0754 0.03 -0.045"/>
         <via segment="thigh_l" at="0.0829169 -0.23539 0"/>
         <insertion segment="shank_l" at="0.0498041 0.127632 0"/>
       </path>
@@ -291,7 +291,7 @@
     </muscle>
     <muscle name="RF_R" f_max="1000" l_opt="0.08" v_max="12" l_slack="geometry">
       <path kind="points" reference="hip_r.flex=10 knee_r.flex=55">
-        <origin segment="hip_r" at="0.0754 0.03 0.075"/>
+        <origin segment="hip_r" at="0.0754 0.03 0.045"/>
         <via segment="thigh_r" at="0.0829169 -0.23539 0"/>
         <insertion segment="shank_r" at="0.0498041 0.127632 0"/>
       </path>
@@ -302,7 +302,7 @@
     </muscle>
     <muscle name="GLU_L" f_max="1500" l_opt="0.11" v_max="12" l_slack="geometry">
       <path kind="points" reference="hip_l.flex=30">
-        <origin segment="hip_l" at="-0.1651 0.0177 -0.075"/>
+        <origin segment="hip_l" at="-0.1651 0.0177 -0.045"/>
         <insertion segment="thigh_l" at="-0.0349124 0.0258419 0"/>
       </path>
       <path kind="joint_angle">
@@ -311,7 +311,7 @@
     </muscle>
     <muscle name="GLU_R" f_max="1500" l_opt="0.11" v_max="12" l_slack="geometry">
       <path kind="points" reference="hip_r.flex=30">
-        <origin segment="hip_r" at="-0.1651 0.0177 0.075"/>
+        <origin segment="hip_r" at="-0.1651 0.0177 0.045"/>
         <insertion segment="thigh_r" at="-0.0349124 0.0258419 0"/>
       </path>
       <path kind="joint_angle">
@@ -320,8 +320,8 @@
     </muscle>
     <muscle name="HFL_L" f_max="2000" l_opt="0.11" v_max="12" l_slack="geometry">
       <path kind="points" reference="hip_l.flex=0">
-        <origin segment="hip_l" at="0.03 0.0485 -0.075"/>
-        <via segment="hip_l" at="0.0921 -0.02 -0.075"/>
+        <origin segment="hip_l" at="0.03 0.0485 -0.045"/>
+        <via segment="hip_l" at="0.0921 -0.02 -0.045"/>
         <insertion segment="thigh_l" at="0.0174562 0.03457 0"/>
       </path>
       <path kind="joint_angle">
@@ -330,8 +330,8 @@
     </muscle>
     <muscle name="HFL_R" f_max="2000" l_opt="0.11" v_max="12" l_slack="geometry">
       <path kind="points" reference="hip_r.flex=0">
-        <origin segment="hip_r" at="0.03 0.0485 0.075"/>
-        <via segment="hip_r" at="0.0921 -0.02 0.075"/>
+        <origin segment="hip_r" at="0.03 0.0485 0.045"/>
+        <via segment="hip_r" at="0.0921 -0.02 0.045"/>
         <insertion segment="thigh_r" at="0.0174562 0.03457 0"/>
       </path>
       <path kind="joint_angle">

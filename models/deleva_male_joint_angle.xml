@@ -23,7 +23,7 @@
     <!-- de Leva's head COM 59.76% from the vertex (distal end) -->
     <segment name="head" length="0.2033" mass_fraction="0.0594" com="0.5976" com_from="distal" gyration="0.362 0.312 0.376" radius="0.09" axis="+y"/>
     <!-- pelvis half (left), sacrum to hip joint (uniform rod) -->
-    <segment name="hip_l" length="0.15" mass_fraction="0.03" com="0.5" gyration="0.289 0.289 0.1" radius="0.05" axis="-z"/>
+    <segment name="hip_l" length="0.09" mass_fraction="0.03" com="0.5" gyration="0.289 0.289 0.1" radius="0.05" axis="-z"/>
     <segment name="thigh_l" length="0.4222" mass_fraction="0.1416" com="0.4095" gyration="0.329 0.149 0.329" axis="-y"/>
     <segment name="shank_l" length="0.434" mass_fraction="0.0433" com="0.4459" gyration="0.255 0.103 0.249" radius="0.05" axis="-y"/>
     <!-- Foot 1.37% = plantar 1.23% + toe 0.14%; long axis X (heel to toe) -->
@@ -39,7 +39,7 @@
     <segment name="forearm_l" length="0.27" mass_fraction="0.0162" com="0.4574" gyration="0.276 0.121 0.265" radius="0.035" axis="-y"/>
     <segment name="hand_l" length="0.0862" mass_fraction="0.0061" com="0.79" gyration="0.628 0.401 0.513" radius="0.03" axis="-y"/>
     <!-- pelvis half (right), sacrum to hip joint (uniform rod) -->
-    <segment name="hip_r" length="0.15" mass_fraction="0.03" com="0.5" gyration="0.289 0.289 0.1" radius="0.05" axis="+z"/>
+    <segment name="hip_r" length="0.09" mass_fraction="0.03" com="0.5" gyration="0.289 0.289 0.1" radius="0.05" axis="+z"/>
     <segment name="thigh_r" length="0.4222" mass_fraction="0.1416" com="0.4095" gyration="0.329 0.149 0.329" axis="-y"/>
     <segment name="shank_r" length="0.434" mass_fraction="0.0433" com="0.4459" gyration="0.255 0.103 0.249" radius="0.05" axis="-y"/>
     <!-- Foot 1.37% = plantar 1.23% + toe 0.14%; long axis X (heel to toe) -->
@@ -75,9 +75,9 @@
       <limits flex="0 0" abd="0 0"/>
       <passive stiffness="0" damping="0.1" rest="0 0"/>
     </joint>
-    <!-- Table 10: flexion -40..120, lateral -30..5 (read as abduction) -->
+    <!-- Table 10: flexion -40..120; abduction 45, adduction 30 (AAOS; issue 18) -->
     <joint name="hip_l" type="double_hinge" parent="hip_l" child="thigh_l" axes="+z +x">
-      <limits flex="-40 120" abd="-30 5"/>
+      <limits flex="-40 120" abd="-30 45"/>
       <passive stiffness="0" damping="0.5" rest="0 0"/>
     </joint>
     <!-- Table 10: -180..0 in the thesis' sign = flexion 0..180 -->
@@ -133,9 +133,9 @@
       <limits flex="0 0" abd="0 0"/>
       <passive stiffness="0" damping="0.1" rest="0 0"/>
     </joint>
-    <!-- Table 10: flexion -40..120, lateral -30..5 (read as abduction) -->
+    <!-- Table 10: flexion -40..120; abduction 45, adduction 30 (AAOS; issue 18) -->
     <joint name="hip_r" type="double_hinge" parent="hip_r" child="thigh_r" axes="+z -x">
-      <limits flex="-40 120" abd="-30 5"/>
+      <limits flex="-40 120" abd="-30 45"/>
       <passive stiffness="0" damping="0.5" rest="0 0"/>
     </joint>
     <!-- Table 10: -180..0 in the thesis' sign = flexion 0..180 -->
@@ -270,7 +270,7 @@
     </muscle>
     <muscle name="HAM_L" f_max="3000" l_opt="0.1" v_max="12" l_slack="0.31" path="joint_angle">
       <path kind="points" reference="hip_l.flex=25 knee_l.flex=0">
-        <origin segment="hip_l" at="-0.0582 -0.06 -0.075"/>
+        <origin segment="hip_l" at="-0.0582 -0.06 -0.045"/>
         <insertion segment="shank_l" at="-0.0489 0.177 0"/>
       </path>
       <path kind="joint_angle">
@@ -280,7 +280,7 @@
     </muscle>
     <muscle name="HAM_R" f_max="3000" l_opt="0.1" v_max="12" l_slack="0.31" path="joint_angle">
       <path kind="points" reference="hip_r.flex=25 knee_r.flex=0">
-        <origin segment="hip_r" at="-0.0582 -0.06 0.075"/>
+        <origin segment="hip_r" at="-0.0582 -0.06 0.045"/>
         <insertion segment="shank_r" at="-0.0489 0.177 0"/>
       </path>
       <path kind="joint_angle">
@@ -290,7 +290,7 @@
     </muscle>
     <muscle name="RF_L" f_max="1000" l_opt="0.08" v_max="12" l_slack="0.28" path="joint_angle">
       <path kind="points" reference="hip_l.flex=10 knee_l.flex=55">
-        <origin segment="hip_l" at="0.0754 0.03 -0.075"/>
+        <origin segment="hip_l" at="0.0754 0.03 -0.045"/>
         <via segment="thigh_l" at="0.095 -0.2493 0"/>
         <insertion segment="shank_l" at="0.05 0.13 0"/>
       </path>
@@ -301,7 +301,7 @@
     </muscle>
     <muscle name="RF_R" f_max="1000" l_opt="0.08" v_max="12" l_slack="0.28" path="joint_angle">
       <path kind="points" reference="hip_r.flex=10 knee_r.flex=55">
-        <origin segment="hip_r" at="0.0754 0.03 0.075"/>
+        <origin segment="hip_r" at="0.0754 0.03 0.045"/>
         <via segment="thigh_r" at="0.095 -0.2493 0"/>
         <insertion segment="shank_r" at="0.05 0.13 0"/>
       </path>
@@ -312,7 +312,7 @@
     </muscle>
     <muscle name="GLU_L" f_max="1500" l_opt="0.11" v_max="12" l_slack="0.13" path="joint_angle">
       <path kind="points" reference="hip_l.flex=30">
-        <origin segment="hip_l" at="-0.1651 0.0177 -0.075"/>
+        <origin segment="hip_l" at="-0.1651 0.0177 -0.045"/>
         <insertion segment="thigh_l" at="-0.04 0.05 0"/>
       </path>
       <path kind="joint_angle">
@@ -321,7 +321,7 @@
     </muscle>
     <muscle name="GLU_R" f_max="1500" l_opt="0.11" v_max="12" l_slack="0.13" path="joint_angle">
       <path kind="points" reference="hip_r.flex=30">
-        <origin segment="hip_r" at="-0.1651 0.0177 0.075"/>
+        <origin segment="hip_r" at="-0.1651 0.0177 0.045"/>
         <insertion segment="thigh_r" at="-0.04 0.05 0"/>
       </path>
       <path kind="joint_angle">
@@ -330,8 +330,8 @@
     </muscle>
     <muscle name="HFL_L" f_max="2000" l_opt="0.11" v_max="12" l_slack="0.1" path="joint_angle">
       <path kind="points" reference="hip_l.flex=0">
-        <origin segment="hip_l" at="0.03 0.0485 -0.075"/>
-        <via segment="hip_l" at="0.0921 -0.02 -0.075"/>
+        <origin segment="hip_l" at="0.03 0.0485 -0.045"/>
+        <via segment="hip_l" at="0.0921 -0.02 -0.045"/>
         <insertion segment="thigh_l" at="0.02 0.06 0"/>
       </path>
       <path kind="joint_angle">
@@ -340,8 +340,8 @@
     </muscle>
     <muscle name="HFL_R" f_max="2000" l_opt="0.11" v_max="12" l_slack="0.1" path="joint_angle">
       <path kind="points" reference="hip_r.flex=0">
-        <origin segment="hip_r" at="0.03 0.0485 0.075"/>
-        <via segment="hip_r" at="0.0921 -0.02 0.075"/>
+        <origin segment="hip_r" at="0.03 0.0485 0.045"/>
+        <via segment="hip_r" at="0.0921 -0.02 0.045"/>
         <insertion segment="thigh_r" at="0.02 0.06 0"/>
       </path>
       <path kind="joint_angle">

@@ -24,7 +24,7 @@ sys.path.insert(0, os.path.dirname(__file__))
 import make_models as mm  # noqa: E402
 import muscle_points as mp  # noqa: E402
 
-HIP_HALF = 0.5 * mm.L["Hip"]            # hip joint from the pelvis half's COM along its axis [m]
+HIP_HALF = 0.5 * mm.PELVIS_HALF["default"]  # hip joint from the pelvis half's COM along its axis [m]
 THIGH_COM = mp.THIGH_COM                # thigh COM below the hip joint [m]
 
 # name: F_max, l_opt, v_max, l_slack, target arm (+ abducts)

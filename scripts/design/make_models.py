@@ -17,6 +17,14 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 L = dict(UpLeg=0.4222, LowLeg=0.4340, Plantar=0.183, Spine=0.3862, UpArm=0.28, LowArm=0.27,
          Hand=0.0862, Head=0.2033, Hip=0.15, Sacrum=0.1457, Toe=0.06, Foot=0.1, Neck=0.0396,
          Clav=0.225, RBones=0.07)
+# Issue 18, the default subject's stance and hip range from anthropometry (the thesis file keeps
+# the thesis' own): pelvis halves of 0.09 m put the hip joint centres 0.18 m apart (adults:
+# about 0.17-0.20 m) and so the feet about 0.18 m apart (quiet stance heel spacing 0.17 m,
+# McIlroy & Maki 1997, Clin. Biomech. 12:66); hip abduction 45 deg, adduction 30 deg (AAOS
+# clinical range; the thesis' Table 10 limits abduction to 5 deg).
+PELVIS_HALF = dict(default=0.09, thesis=0.15)
+HIP_ABD = dict(default=(-30, 45), thesis=(-30, 5))
+BODY = "default"  # which of the two the writer uses (set before each write)
 # Appendix <Inertia> radii of gyration / length: Ixx = de Leva sagittal, Iyy = transverse,
 # Izz = longitudinal (the smallest: the long axis).
 SAG = dict(head=0.362, trunk=0.372, uparm=0.285, forearm=0.276, hand=0.628, thigh=0.329,
@@ -78,7 +86,7 @@ def segments():
     seg("head", L["Head"], 0.0594, COM["head"], upright("head"), radius=0.09, axis="+y",
         com_from="distal", comment="de Leva's head COM 59.76% from the vertex (distal end)")
     for side, zs in (("l", "-z"), ("r", "+z")):
-        seg(f"hip_{side}", L["Hip"], 0.0300, 0.5, (rod[0], rod[1], rod[2]), radius=0.05, axis=zs,
+        seg(f"hip_{side}", PELVIS_HALF[BODY], 0.0300, 0.5, (rod[0], rod[1], rod[2]), radius=0.05, axis=zs,
             comment=f"pelvis half ({'left' if side == 'l' else 'right'}), sacrum to hip joint (uniform rod)")
         seg(f"thigh_{side}", L["UpLeg"], 0.1416, COM["thigh"], upright("thigh"))
         seg(f"shank_{side}", L["LowLeg"], 0.0433, COM["shank"], upright("shank"), radius=0.05)
@@ -137,8 +145,9 @@ def joints():
         j(f"sacrum_{side}", "double_hinge", "sacrum", f"hip_{side}", "+z +x", locked, locked=True,
           position=(0, -0.5 * L["Sacrum"], 0), comment="locked (the thesis' 1e6 N/m spring)")
         j(f"hip_{side}", "double_hinge", f"hip_{side}", f"thigh_{side}", f"+z {ab}",
-          dict(flex=(-40, 120), abd=(-30, 5)), damping=0.5,
-          comment="Table 10: flexion -40..120, lateral -30..5 (read as abduction)")
+          dict(flex=(-40, 120), abd=HIP_ABD[BODY]), damping=0.5,
+          comment="Table 10: flexion -40..120, lateral -30..5 (read as abduction)" if BODY == "thesis"
+          else "Table 10: flexion -40..120; abduction 45, adduction 30 (AAOS; issue 18)")
         j(f"knee_{side}", "hinge", f"thigh_{side}", f"shank_{side}", "-z", dict(flex=(0, 180)),
           damping=0.5, comment="Table 10: -180..0 in the thesis' sign = flexion 0..180")
         j(f"ankle_{side}", "ball", f"shank_{side}", f"foot_{side}", f"+z {ab} {rot}",
@@ -186,7 +195,7 @@ def muscle_default(name, side, pts, geometry):
            f'      <path kind="points" reference="{ref}">']
     for i, (seg, (x, y)) in enumerate(pts):
         tag = "origin" if i == 0 else ("insertion" if i == len(pts) - 1 else "via")
-        z = s * 0.075 if seg == "hip" else 0.0   # pelvis points in line with the hip joint
+        z = s * 0.5 * PELVIS_HALF[BODY] if seg == "hip" else 0.0   # in line with the hip joint
         out.append(f'        <{tag} segment="{seg}_{side}" at="{v3(x, y, z)}"/>')
     out += ["      </path>"] + joint_angle_path(name, side) + ["    </muscle>"]
     return out
@@ -325,6 +334,7 @@ if __name__ == "__main__":
           '  <muscle_constants w="0.56" c="-2.99573227355399" N="1.5" K="5" eps_ref="0.04" tau_act="0.01" '
           'fl_exponent="3" a_min="0.01" neural_delay="0" activation_integrator="exact" '
           'solver_tolerance="0.001" solver_max_iterations="50"/>')
+    BODY = "thesis"
     write(os.path.join(ROOT, "models", "deleva_male_thesis.xml"),
           "The thesis' own muscle points (Table 16; the appendix wins where they disagree), for chapter 4.",
           "deleva_male_thesis", thesis_muscles(),
@@ -332,6 +342,7 @@ if __name__ == "__main__":
           '  <muscle_constants w="0.56" c="-2.99573227355399" N="1.5" K="5" eps_ref="0.04" tau_act="0.01" '
           'fl_exponent="4" a_min="0.01" neural_delay="0" activation_integrator="exact" '
           'solver_tolerance="0.001" solver_max_iterations="50"/>')
+    BODY = "default"
     write(os.path.join(ROOT, "models", "deleva_male_joint_angle.xml"),
           "The default subject with joint-angle muscle paths (Geyer & Herr; thesis Table 13).",
           "deleva_male_joint_angle", with_active_path(default_muscles(), "joint_angle"),
