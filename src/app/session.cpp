@@ -252,9 +252,17 @@ void Session::rebuild() {
     // model file gets the defaults.
     PdPostureParams pp = scenario_pd_ ? *scenario_pd_ : pd_default_params();
     pp.muscle_tone = -1;  // the sliders drive the muscles
-    posture_ = std::make_unique<PdPostureController>(
-        model_, pp, nullptr,
-        scenario_pd_simulation_mobility_ ? simulation_mobility(*sim_) : model_mobility(model_));
+    // A model file alone: the standing scenarios' law and gain scaling, so that a rescaled
+    // subject stands (issue 18, docs/posture-control.md).
+    const bool own = !scenario_pd_;
+    if (own) {
+      pp.law = PdLaw::limited_damping;
+      pp.scale_with_subject = true;
+    }
+    posture_ = std::make_unique<PdPostureController>(model_, pp, nullptr,
+                                                     scenario_pd_simulation_mobility_ || own
+                                                         ? simulation_mobility(*sim_)
+                                                         : model_mobility(model_));
     sim_->add_actuator(posture_.get());
   }
   settings_.substep = sim_->substep();
