@@ -281,12 +281,13 @@ TEST(Session, AScenariosControllerGainsReachThePosturePd) {
   EXPECT_EQ(p.kind_gains.at("knee").kd, 4);
   EXPECT_EQ(p.targets_deg.at("shoulder_l.abd"), 8);  // the initial pose is the target
   EXPECT_LT(p.muscle_tone, 0);                       // the sliders drive the muscles
-  // A model file gets the built-in defaults again.
+  // A model file gets the built-in gains again, with the standing scenarios' law and the
+  // gains scaled to the subject (issue 18).
   s.sim_settings().posture_pd = true;
   ASSERT_TRUE(s.open(kModel)) << s.errors();
   ASSERT_NE(s.posture(), nullptr);
-  EXPECT_EQ(s.posture()->params().law, PdLaw::implicit_damping);
-  EXPECT_EQ(s.posture()->params().kind_gains.at("knee").kp, 1500);
+  EXPECT_EQ(s.posture()->params().law, PdLaw::limited_damping);
+  EXPECT_EQ(s.posture()->params().kind_gains.at("knee").kp, 1500);  // factor 1 at 1.741 m, 73 kg
 }
 
 TEST(Session, AReflexScenarioStandsOnItsMuscles) {

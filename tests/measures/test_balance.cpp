@@ -50,17 +50,17 @@ TEST(MarginOfStability, DefaultModelStandingByHand) {
   const Model& m = deleva();
   BodyState s = standing_state(m);
   // The lateral contact spheres: pads at foot z +-0.04 m; the feet sit under the hip
-  // joints, 0.075 m + 0.075 m from the sacrum's axis (hip halves of 0.15 m whose joint is at
-  // their distal end, 0.075 m from their COM at 0.075 m): outer pads at z = +-0.19 m.
+  // joints, 0.045 m + 0.045 m from the sacrum's axis (hip halves of 0.09 m whose joint is at
+  // their distal end, 0.045 m from their COM at 0.045 m; issue 18): outer pads at z = +-0.13 m.
   const BaseOfSupport bos = base_of_support(m, s);
   ASSERT_EQ(bos.points_xz.size(), 6u);
-  EXPECT_NEAR(bos.z_min, -0.19, 1e-9);
-  EXPECT_NEAR(bos.z_max, 0.19, 1e-9);
-  // At rest with the COM on the midline: MoS = 0.19 m.
+  EXPECT_NEAR(bos.z_min, -0.13, 1e-9);
+  EXPECT_NEAR(bos.z_max, 0.13, 1e-9);
+  // At rest with the COM on the midline: MoS = 0.13 m.
   const double l = s.com_W.y();
-  EXPECT_NEAR(margin_of_stability(xcom_z(s.com_W.z(), 0, 0, 0, l, 9.81), bos), 0.19, 1e-9);
+  EXPECT_NEAR(margin_of_stability(xcom_z(s.com_W.z(), 0, 0, 0, l, 9.81), bos), 0.13, 1e-9);
   // Body and platform 0.05 m to the right, COM 0.1 m/s left relative to the platform:
-  // XcoM = 0 - 0.1 / sqrt(9.81 / l); the nearest edge is the left one (-0.19 m).
+  // XcoM = 0 - 0.1 / sqrt(9.81 / l); the nearest edge is the left one (-0.13 m).
   shift(s, Eigen::Vector3d(0, 0, 0.05));
   s.platform.z = 0.05;
   s.com_v_W.z() = 0.3;
@@ -68,21 +68,21 @@ TEST(MarginOfStability, DefaultModelStandingByHand) {
   const double xi = xcom_z(s.com_W.z(), s.com_v_W.z(), s.platform.z, s.platform.vz, l, 9.81);
   EXPECT_NEAR(xi, -0.1 / std::sqrt(9.81 / l), 1e-12);
   const BaseOfSupport b2 = base_of_support(m, s);
-  EXPECT_NEAR(b2.z_min, -0.19, 1e-9);
-  EXPECT_NEAR(margin_of_stability(xi, b2), 0.19 - 0.1 / std::sqrt(9.81 / l), 1e-12);
+  EXPECT_NEAR(b2.z_min, -0.13, 1e-9);
+  EXPECT_NEAR(margin_of_stability(xi, b2), 0.13 - 0.1 / std::sqrt(9.81 / l), 1e-12);
 }
 
 TEST(MarginOfStability, OnlySpheresInContactCount) {
   const Model& m = deleva();
   BodyState s = standing_state(m);
   // Lift the left foot's spheres by 1 cm: the base of support is the right foot alone,
-  // z in [0.11, 0.19]; a COM on the midline is 0.11 m outside it.
+  // z in [0.05, 0.13]; a COM on the midline is 0.05 m outside it.
   for (const char* n : {"heel_l", "pad1_l", "pad2_l"})
     s.segments[m.segment_index(n)].pose.p_W.y() += 0.01;
   const BaseOfSupport bos = base_of_support(m, s);
   EXPECT_EQ(bos.points_xz.size(), 3u);
-  EXPECT_NEAR(bos.z_min, 0.11, 1e-9);
-  EXPECT_NEAR(margin_of_stability(0.0, bos), -0.11, 1e-9);
+  EXPECT_NEAR(bos.z_min, 0.05, 1e-9);
+  EXPECT_NEAR(margin_of_stability(0.0, bos), -0.05, 1e-9);
 }
 
 TEST(FallDetection, StandingIsNotAFall) {
@@ -171,11 +171,11 @@ TEST(StandingMeasures, AccumulatesASyntheticSway) {
   EXPECT_DOUBLE_EQ(r.feet[1].contact_fraction, 1.0);
   EXPECT_NEAR(r.activation_rms[3], 0.1, 1e-12);
   // MoS by hand: in platform coordinates the feet (moving with the body) put the edges at
-  // +-0.19 - 0.5 A sin, and XcoM = -0.5 A sin - 0.5 A w cos / sqrt(g / l), so the right
-  // margin is 0.19 + 0.5 A w k cos and the left 0.19 - 0.5 A w k cos, k = 1 / sqrt(g / l):
-  // min over time 0.19 - 0.5 A w k (at t = 0 and 1 s).
+  // +-0.13 - 0.5 A sin, and XcoM = -0.5 A sin - 0.5 A w cos / sqrt(g / l), so the right
+  // margin is 0.13 + 0.5 A w k cos and the left 0.13 - 0.5 A w k cos, k = 1 / sqrt(g / l):
+  // min over time 0.13 - 0.5 A w k (at t = 0 and 1 s).
   const double k = 1 / std::sqrt(9.81 / r.com_height);
-  EXPECT_NEAR(r.margin_of_stability.min, 0.19 - 0.5 * A * w * k, 1e-9);
+  EXPECT_NEAR(r.margin_of_stability.min, 0.13 - 0.5 * A * w * k, 1e-9);
 }
 
 TEST(StandingMeasures, ApparentMassOfAForceLaggingThePlatform) {

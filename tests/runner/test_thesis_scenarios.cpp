@@ -94,9 +94,10 @@ TEST(StudyBaseCase, StandsThirtySecondsOnTheStillPlatform) {
   const auto& m = j["measures"];
   EXPECT_FALSE(m["fell"].get<bool>());
   EXPECT_NEAR(m["duration"]["value"].get<double>(), 29, 0.02);
-  // Standing still: the COM stays within 1 mm of its place, the margin near its 0.19 m.
+  // Standing still: the COM stays within 1 mm of its place, the margin near its 0.13 m (the
+  // outer pads at +-0.13 m, hip joint centres 0.18 m apart; issue 18).
   EXPECT_LT(m["com_excursion"]["value"].get<double>(), 1e-3);
-  EXPECT_GT(m["margin_of_stability"]["min"].get<double>(), 0.18);
+  EXPECT_GT(m["margin_of_stability"]["min"].get<double>(), 0.12);
   EXPECT_NEAR(stat(j, "com.y", "min"), stat(j, "com.y", "max"), 2e-3);
 }
 
