@@ -124,6 +124,10 @@ bool Session::load(const std::string& path) {
     // A model file alone runs with the window's settings.
     put(ov, "root", settings_.hold_sacrum ? "held" : "free");
     if (settings_.posture_pd) put(ov, "controller", "pd_posture");
+    // A model file alone gets the standing scenarios' law, so that a rescaled subject
+    // stands (issue 18, docs/posture-control.md); its gains follow the subject.
+    put(ov, "controller.law", "limited_damping");
+    put(ov, "controller.mobility", "simulation");
     if (settings_.solver) put(ov, "solver", to_string(*settings_.solver));
     if (has_model() && !is_scenario_ && path == path_)  // a reload keeps the sliders
       for (const Override& o : overrides_)

@@ -80,8 +80,11 @@ std::vector<KeySpec> make_specs() {
       num("excitation.<MUSCLE>", "-", unit, "the scenario's schedule",
           "a constant excitation (replaces the muscle's schedule)"),
       // --- the posture controller ---
-      word("controller.law", "explicit_pd | implicit_damping | implicit_pd", "implicit_damping",
-           "the PD torque law"),
+      word("controller.law",
+           "explicit_pd | implicit_damping | implicit_pd | exact_damping | limited_damping",
+           "implicit_damping", "the PD torque law (docs/posture-control.md)"),
+      word("controller.gain_scaling", "subject | none", "subject",
+           "gains follow the subject: kp ~ M g H, kd ~ M H^1.5 (1 at 1.741 m, 73 kg)"),
       word("controller.mobility", "model | simulation", "model",
            "the implicit laws' inverse effective inertias"),
       num("controller.kp_scale", "-", nonneg, "1", "multiplies every kp and the balance kp"),

@@ -32,6 +32,14 @@ void add_controller_keys(Adder& add, Model& m, Scenario& s) {
           return word_problem("controller.mobility", t);
         return "";
       });
+  add(
+      "controller.gain_scaling", "controller.gain_scaling",
+      [&c] { return std::string(c.pd.scale_with_subject ? "subject" : "none"); },
+      [&c](const std::string& t) -> std::string {
+        if (t != "subject" && t != "none") return word_problem("controller.gain_scaling", t);
+        c.pd.scale_with_subject = t == "subject";
+        return "";
+      });
   add("controller.kp_scale", "controller.kp_scale", number_of(c.kp_scale),
       number_into(c.kp_scale, "controller.kp_scale"));
   add("controller.kd_scale", "controller.kd_scale", number_of(c.kd_scale),
