@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "runner_fixture.hpp"
+#include "scenario_files.hpp"
 #include "vibwalk/runner/run.hpp"
 
 using namespace vibwalk;
@@ -31,7 +31,7 @@ RunResult stand(const Case& c, const std::string& name, const std::vector<std::s
   Diagnostics d;
   auto run = prepare_run(req, d);
   if (!run) throw std::runtime_error(d.format());
-  return execute_run(*run, req, {});
+  return execute_run(run, req, {});
 }
 
 }  // namespace
