@@ -200,6 +200,7 @@ void build_body(const Model& model, const PhysicsOptions& options, PhysicsWorld:
   mb.setUseGyroTerm(true);
   impl.world.setGravity(btVector3(0, -options.gravity, 0));
   impl.world.getSolverInfo().m_numIterations = options.solver_iterations;
+  impl.world.getSolverInfo().m_leastSquaresResidualThreshold = options.solver_residual_threshold;
   impl.world.addMultiBody(&mb);
 
   // --- collision groups: legs are the subtrees below hip_l and hip_r ---

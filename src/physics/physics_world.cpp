@@ -1,6 +1,7 @@
 #include "vibwalk/physics/physics_world.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "bullet_convert.hpp"
@@ -109,6 +110,8 @@ void PhysicsWorld::set_pose(const std::vector<SegmentPose>& pose, const JointAng
     mb.clearForcesAndTorques();
   }
   impl_->stepped = true;
+  ++impl_->generation;
+  impl_->mobility_generation = -1;  // a new pose: no mobility to reuse
   impl_->world_to_local.resize(mb.getNumLinks() + 1);
   impl_->local_origin.resize(mb.getNumLinks() + 1);
   mb.updateCollisionObjectWorldTransforms(impl_->world_to_local, impl_->local_origin);
@@ -202,11 +205,17 @@ void PhysicsWorld::apply(const BodyCommands& commands, const BodyState& state) {
 void PhysicsWorld::step(double h) {
   impl_->world.stepSimulation(h, 0, h);
   impl_->stepped = true;
+  ++impl_->generation;
 }
 
 void PhysicsWorld::coordinate_mobility(const BodyState& state,
                                        std::vector<std::vector<double>>& out) const {
   Impl& impl = *impl_;
+  if (impl.mobility_generation >= 0 &&
+      impl.generation - impl.mobility_generation < std::max(1, options_.mobility_interval)) {
+    out = impl.mobility;
+    return;
+  }
   btMultiBody& mb = *impl.body;
   out.resize(model_.joints.size());
   const size_t n = static_cast<size_t>(6 + mb.getNumDofs());
@@ -257,6 +266,8 @@ void PhysicsWorld::coordinate_mobility(const BodyState& state,
       }
     }
   }
+  impl.mobility = out;
+  impl.mobility_generation = impl.generation;
 }
 
 }  // namespace vibwalk

@@ -77,6 +77,12 @@ struct PhysicsWorld::Impl {
   btAlignedObjectArray<btVector3> scratch_v;
   std::vector<btScalar> unit_force, response;
   bool stepped = false;  ///< Bullet's articulated inertias exist once a step has run
+  /// coordinate_mobility's last answer and the generation it was computed in: reused
+  /// within one step (the controllers and the passive moments both ask for it) and for
+  /// PhysicsOptions::mobility_interval steps.
+  long generation = 0;  ///< counts set_pose and step calls
+  long mobility_generation = -1;
+  std::vector<std::vector<double>> mobility;
 
   ~Impl();
   btTransform platform_transform(const PlatformPose& pose) const;

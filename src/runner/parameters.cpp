@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "vibwalk/runner/glob.hpp"
+#include "vibwalk/sim/simulation.hpp"
 #include "xml_reader.hpp"
 
 namespace vibwalk::runner {
@@ -224,6 +225,35 @@ void ParameterTable::build() {
         if (!v) return solver_problem(t);
         s.solver = v;
         return "";
+      });
+  // Bullet's solver and the mobility's reuse (docs/performance.md): whole numbers >= 1,
+  // and the residual of the solver's early exit (>= 0; 0: no early exit).
+  auto whole_key = [&add](const std::string& key, std::optional<int>& ref, int fallback) {
+    add(
+        key, "-", false, [&ref, fallback] { return num(ref.value_or(fallback)); },
+        [&ref](const std::string& t) -> std::string {
+          double v = 0;
+          const std::string p = number_into(v)(t);
+          if (!p.empty()) return p;
+          if (!(v >= 1 && v <= 1e6 && v == std::floor(v)))
+            return "must be a whole number in [1, 1000000], got " + num(v);
+          ref = static_cast<int>(v);
+          return "";
+        });
+  };
+  const SimulationOptions defaults;
+  whole_key("simulation.solver_iterations", s.solver_iterations, defaults.solver_iterations);
+  whole_key("simulation.mobility_interval", s.mobility_interval, defaults.mobility_interval);
+  add(
+      "simulation.solver_residual_threshold", "N^2 s^2", false,
+      [&s, defaults] {
+        return num(s.solver_residual_threshold.value_or(defaults.solver_residual_threshold));
+      },
+      [&s](const std::string& t) -> std::string {
+        double v = 0;
+        const std::string p = number_into(v, at_least(0, false))(t);
+        if (p.empty()) s.solver_residual_threshold = v;
+        return p;
       });
   add(
       "activation.integrator", "", true,

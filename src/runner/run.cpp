@@ -142,6 +142,9 @@ std::optional<PreparedRun> prepare_run(const RunRequest& request, Diagnostics& d
   o.base = s.root_held ? BaseMode::fixed : BaseMode::floating;
   o.held_segment = s.root_held ? std::max(0, m.segment_index(s.held_segment)) : 0;
   o.guard = s.guard;
+  if (s.solver_iterations) o.solver_iterations = *s.solver_iterations;
+  if (s.solver_residual_threshold) o.solver_residual_threshold = *s.solver_residual_threshold;
+  if (s.mobility_interval) o.mobility_interval = *s.mobility_interval;
   std::string error;
   const auto motion = make_platform_motion(s.platform, &error);
   if (!motion) {

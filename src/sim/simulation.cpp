@@ -17,6 +17,8 @@ PhysicsOptions physics_options(const Model& model, const SimulationOptions& o) {
   p.leg_self_collision = o.leg_self_collision.value_or(model.simulation.leg_self_collision);
   p.gravity = model.simulation.gravity;
   p.solver_iterations = o.solver_iterations;
+  p.solver_residual_threshold = o.solver_residual_threshold;
+  p.mobility_interval = o.mobility_interval;
   p.platform = o.build_platform;
   p.contact_stiffness = model.platform.contact_stiffness;
   p.contact_damping = model.platform.contact_damping;

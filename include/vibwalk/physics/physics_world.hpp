@@ -29,9 +29,17 @@ struct PhysicsOptions {
   /// Legs collide with each other (left leg vs right leg); segments of one leg never
   /// collide with each other. Default from Model::simulation.leg_self_collision.
   bool leg_self_collision = false;
-  double gravity = 9.81;                 ///< [m/s^2] magnitude along -Y
-  bool platform = true;                  ///< build the platform box
-  int solver_iterations = 50;            ///< Bullet's sequential impulse iterations
+  double gravity = 9.81;       ///< [m/s^2] magnitude along -Y
+  bool platform = true;        ///< build the platform box
+  int solver_iterations = 50;  ///< Bullet's sequential impulse iterations (at most)
+  /// Bullet's early exit: the solver stops once the sum of the squared impulse changes of
+  /// one iteration is at or below it [N^2 s^2]; 0 (Bullet's default): every iteration runs.
+  /// docs/performance.md measures its effect on the study's results.
+  double solver_residual_threshold = 0;
+  /// coordinate_mobility is recomputed once every this many steps (1: every step) and
+  /// reused in between: it follows the pose, which moves little in a few ms; 34 of
+  /// Bullet's O(n) solves per computation (docs/performance.md).
+  int mobility_interval = 1;
   double max_coordinate_velocity = 1e4;  ///< [rad/s] Bullet clamps joint rates beyond it
   /// Impulse bound of each joint-limit row and of the hold constraint [N m s].
   double max_limit_impulse = 1e4;

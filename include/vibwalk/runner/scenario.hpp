@@ -138,6 +138,11 @@ struct Scenario {
   std::optional<double> substep;     ///< [s]; unset: the model's
   std::optional<SolverKind> solver;  ///< unset: each muscle's own (the model's)
   std::optional<ActivationIntegrator> activation_integrator;  ///< unset: the model's
+  /// Bullet's solver (keys simulation.solver_iterations, simulation.solver_residual_threshold;
+  /// SimulationOptions); unset: SimulationOptions' defaults.
+  std::optional<int> solver_iterations;
+  std::optional<double> solver_residual_threshold;
+  std::optional<int> mobility_interval;  ///< key simulation.mobility_interval
   /// Posture controller: "none", "pd_posture" (PdPostureController with `control.pd`,
   /// targets = the initial pose, tone left to the excitations) or "reflex"
   /// (ReflexController with controller_reflex_params()).

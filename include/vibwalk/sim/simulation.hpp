@@ -28,7 +28,9 @@ struct SimulationOptions {
   bool build_platform = true;              ///< false: no platform box (hanging tests)
   JointAngles initial_angles;              ///< [rad]; empty: all zero
   GuardBounds guard;
-  int solver_iterations = 50;
+  int solver_iterations = 50;            ///< PhysicsOptions::solver_iterations
+  double solver_residual_threshold = 0;  ///< PhysicsOptions::solver_residual_threshold
+  int mobility_interval = 1;             ///< PhysicsOptions::mobility_interval
 };
 
 class Simulation {

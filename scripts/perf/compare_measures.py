@@ -1,0 +1,109 @@
+#!/usr/bin/env python3
+"""Every measure of two runs' summary.json, side by side (docs/performance.md "Results").
+
+compare_measures.py A_DIR B_DIR [--rel 0.01] [--deg 1]
+A_DIR and B_DIR hold run folders with the same names (each with a summary.json), or are
+run folders themselves. A measure passes when its values differ by less than --rel of the
+larger magnitude, or by less than the absolute floor of its unit (values near zero: a
+relative change of a number near zero says nothing); a phase (a key ending in _deg) when it
+differs by less than --deg degrees. Prints the worst measures and every failure; exit 1 if
+any measure fails, or if a run finished in one folder and not in the other.
+"""
+import json
+import math
+import os
+import sys
+
+# Absolute floors, by the unit suffix of the measure's key: about 1/1000 of the smallest value
+# of that kind the study reports (docs/vibration-study.md: sway std 0.6 mm, accelerations
+# 0.05 m/s^2, GRF ~ 10 N lateral, COP and MoS in mm, activations 0.05).
+FLOORS = [("_mm", 1e-3), ("_m", 1e-6), ("_m_s2", 1e-4), ("_m_s", 1e-5), ("_N", 1e-2),
+          ("_kg", 1e-2), ("_s", 1e-4)]
+DEFAULT_FLOOR = 1e-4  # dimensionless (ratios, activations, transmissibilities)
+
+
+def floor_of(key):
+    for suffix, f in sorted(FLOORS, key=lambda sf: -len(sf[0])):
+        if key.endswith(suffix):
+            return f
+    return DEFAULT_FLOOR
+
+
+def leaves(node, prefix=""):
+    if isinstance(node, dict):
+        for k, v in node.items():
+            yield from leaves(v, f"{prefix}.{k}" if prefix else k)
+    elif isinstance(node, list):
+        for i, v in enumerate(node):
+            yield from leaves(v, f"{prefix}[{i}]")
+    elif isinstance(node, bool):
+        yield prefix, float(node)
+    elif isinstance(node, (int, float)):
+        yield prefix, float(node)
+
+
+def runs(folder):
+    if os.path.exists(os.path.join(folder, "summary.json")):
+        return {"": folder}
+    return {d: os.path.join(folder, d) for d in sorted(os.listdir(folder))
+            if os.path.exists(os.path.join(folder, d, "summary.json"))}
+
+
+def main(argv):
+    rel, deg = 0.01, 1.0
+    args = []
+    i = 0
+    while i < len(argv):
+        if argv[i] == "--rel":
+            rel = float(argv[i + 1]); i += 2
+        elif argv[i] == "--deg":
+            deg = float(argv[i + 1]); i += 2
+        else:
+            args.append(argv[i]); i += 1
+    a_runs, b_runs = runs(args[0]), runs(args[1])
+    failures, worst_rel, worst_deg, n = [], (0.0, ""), (0.0, ""), 0
+    for name, a_dir in a_runs.items():
+        if name not in b_runs:
+            failures.append(f"{name}: missing in {args[1]}")
+            continue
+        sa = json.load(open(os.path.join(a_dir, "summary.json")))
+        sb = json.load(open(os.path.join(b_runs[name], "summary.json")))
+        if sa["complete"] != sb["complete"]:
+            failures.append(f"{name}: complete {sa['complete']} vs {sb['complete']}")
+            continue
+        mb = dict(leaves(sb.get("measures", {})))
+        for key, x in leaves(sa.get("measures", {})):
+            if key not in mb:
+                failures.append(f"{name}: {key} missing")
+                continue
+            y = mb[key]
+            n += 1
+            if math.isnan(x) or math.isnan(y):
+                if not (math.isnan(x) and math.isnan(y)):
+                    failures.append(f"{name}: {key} {x} vs {y}")
+                continue
+            d = abs(x - y)
+            if key.endswith("_deg"):
+                d = min(d, 360 - d % 360) if d > 180 else d
+                if d > worst_deg[0]:
+                    worst_deg = (d, f"{name}: {key} {x:.6g} vs {y:.6g}")
+                if d >= deg:
+                    failures.append(f"{name}: {key} {x:.6g} vs {y:.6g} ({d:.3f} deg)")
+                continue
+            if d < floor_of(key):
+                continue
+            r = d / max(abs(x), abs(y))
+            if r > worst_rel[0]:
+                worst_rel = (r, f"{name}: {key} {x:.6g} vs {y:.6g}")
+            if r >= rel:
+                failures.append(f"{name}: {key} {x:.6g} vs {y:.6g} ({100 * r:.2f}%)")
+    print(f"{n} measures in {len(a_runs)} runs; worst relative change "
+          f"{100 * worst_rel[0]:.3f}% ({worst_rel[1]}); worst phase change "
+          f"{worst_deg[0]:.3f} deg ({worst_deg[1]})")
+    for f in failures:
+        print("FAIL " + f)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
