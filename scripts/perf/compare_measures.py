@@ -4,8 +4,7 @@
 compare_measures.py A_DIR B_DIR [--rel 0.01] [--deg 1]
 A_DIR and B_DIR hold run folders with the same names (each with a summary.json), or are
 run folders themselves. A measure passes when its values differ by less than --rel of the
-larger magnitude, or by less than the absolute floor of its unit (values near zero: a
-relative change of a number near zero says nothing); a phase (a key ending in _deg) when it
+larger magnitude, or by less than the absolute floor of its unit (values near zero); a phase (a key ending in _deg) when it
 differs by less than --deg degrees. Prints the worst measures and every failure; exit 1 if
 any measure fails, or if a run finished in one folder and not in the other.
 """
@@ -17,16 +16,28 @@ import sys
 # Absolute floors, by the unit suffix of the measure's key: about 1/1000 of the smallest value
 # of that kind the study reports (docs/vibration-study.md: sway std 0.6 mm, accelerations
 # 0.05 m/s^2, GRF ~ 10 N lateral, COP and MoS in mm, activations 0.05).
-FLOORS = [("_mm", 1e-3), ("_m", 1e-6), ("_m_s2", 1e-4), ("_m_s", 1e-5), ("_N", 1e-2),
-          ("_kg", 1e-2), ("_s", 1e-4)]
-DEFAULT_FLOOR = 1e-4  # dimensionless (ratios, activations, transmissibilities)
+# Absolute floors by the signal's unit (summary.json "units"): 1 N is 0.14% of the default
+# subject's weight (73 kg); 0.002 m/s^2 is 4% of the smallest peak platform acceleration of
+# the study (0.05 m/s^2; on the still platform of standing_reflex.xml the segments' peak
+# accelerations are 0.001-0.017 m/s^2, noise of the contact); 0.01 mm; 1e-4 otherwise.
+FLOORS = {"N": 1.0, "m/s^2": 2e-3, "m": 1e-5, "mm": 1e-2, "m/s": 1e-4, "kg": 0.1}
+DEFAULT_FLOOR = 1e-4
 
 
-def floor_of(key):
-    for suffix, f in sorted(FLOORS, key=lambda sf: -len(sf[0])):
-        if key.endswith(suffix):
-            return f
-    return DEFAULT_FLOOR
+def unit_of(measures, key):
+    node = measures
+    for part in key.replace("[", ".[").split(".")[:-1]:
+        if part.startswith("["):
+            node = node[int(part[1:-1])]
+        else:
+            node = node.get(part, {})
+        if not isinstance(node, (dict, list)):
+            return ""
+    return node.get("unit", "") if isinstance(node, dict) else ""
+
+
+def floor_of(measures, key):
+    return FLOORS.get(unit_of(measures, key), DEFAULT_FLOOR)
 
 
 def leaves(node, prefix=""):
@@ -71,8 +82,22 @@ def main(argv):
         if sa["complete"] != sb["complete"]:
             failures.append(f"{name}: complete {sa['complete']} vs {sb['complete']}")
             continue
+        fa, fb = sa.get("measures", {}).get("fell"), sb.get("measures", {}).get("fell")
+        if fa or fb:  # a fallen body's measures are those of its fall: compare the fall
+            ta = sa["measures"].get("fall_time", {}).get("value", -1) if fa else -1
+            tb = sb["measures"].get("fall_time", {}).get("value", -1) if fb else -1
+            print(f"{name}: fell at {ta} s and {tb} s (measures not compared)")
+            if fa != fb or abs(ta - tb) > 0.05:
+                failures.append(f"{name}: fell {fa} at {ta} s vs {fb} at {tb} s")
+            continue
         mb = dict(leaves(sb.get("measures", {})))
-        for key, x in leaves(sa.get("measures", {})):
+        la = list(leaves(sa.get("measures", {})))
+        scale = {}
+        for key, x in la + list(mb.items()):
+            parent = key.rsplit(".", 1)[0]
+            if not key.endswith("_deg") and not math.isnan(x):
+                scale[parent] = max(scale.get(parent, 0.0), abs(x))
+        for key, x in la:
             if key not in mb:
                 failures.append(f"{name}: {key} missing")
                 continue
@@ -90,12 +115,13 @@ def main(argv):
                 if d >= deg:
                     failures.append(f"{name}: {key} {x:.6g} vs {y:.6g} ({d:.3f} deg)")
                 continue
-            if d < floor_of(key):
-                continue
-            r = d / max(abs(x), abs(y))
-            if r > worst_rel[0]:
+            floor = floor_of(sa["measures"], key)
+            if key.endswith(".mean"):  # a mean near zero of a swinging signal
+                floor = max(floor, rel * scale.get(key.rsplit(".", 1)[0], 0.0))
+            r = d / max(abs(x), abs(y)) if d > 0 else 0.0
+            if d >= floor and r > worst_rel[0]:
                 worst_rel = (r, f"{name}: {key} {x:.6g} vs {y:.6g}")
-            if r >= rel:
+            if d >= floor and r >= rel:
                 failures.append(f"{name}: {key} {x:.6g} vs {y:.6g} ({100 * r:.2f}%)")
     print(f"{n} measures in {len(a_runs)} runs; worst relative change "
           f"{100 * worst_rel[0]:.3f}% ({worst_rel[1]}); worst phase change "

@@ -1,0 +1,3 @@
+add_executable(bench_default_scenario bench_default_scenario.cpp)
+target_link_libraries(bench_default_scenario PRIVATE vibwalk_runner vibwalk_warnings)
+target_compile_definitions(bench_default_scenario PRIVATE VIBWALK_SOURCE_DIR="${VIBWALK_SOURCE_DIR}")

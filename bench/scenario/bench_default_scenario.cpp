@@ -1,0 +1,90 @@
+// vibwalk's steps per second on the default scenario (models/scenarios/default.xml, its
+// snapshots left out: no renderer), the work compare.sh times against the MuJoCo peer:
+// 10 s at 1 ms, the channels written to a scratch folder. docs/performance.md.
+//
+//   bench_default_scenario [--scenario FILE] [--muscles-times K] [--runs N] [--set KEY=VALUE]...
+//
+// --muscles-times K: every muscle K times (names suffixed, f_max / K so the body carries
+// the same forces), for the cost against the number of muscles. Prints one line per run
+// and the median: "steps/s <median> (runs: ...)".
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "vibwalk/runner/run.hpp"
+
+using namespace vibwalk;
+
+namespace {
+
+int usage() {
+  std::cerr << "usage: bench_default_scenario [--scenario FILE] [--muscles-times K] [--runs N] "
+               "[--set KEY=VALUE]...\n";
+  return 2;
+}
+
+void multiply_muscles(Model& m, int k) {
+  const std::vector<Muscle> base = m.muscles;
+  m.muscles.clear();
+  for (int copy = 0; copy < k; ++copy)
+    for (Muscle mu : base) {
+      if (copy > 0) mu.name += "_dup" + std::to_string(copy);
+      mu.f_max /= k;
+      mu.f_max_ref /= k;
+      m.muscles.push_back(mu);
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  runner::RunRequest req;
+  req.scenario_path = std::string(VIBWALK_SOURCE_DIR) + "/models/scenarios/default.xml";
+  req.sets = {"duration=10", "substep=0.001"};
+  int times = 1, runs = 3;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (i + 1 >= argc) return usage();
+    const std::string v = argv[++i];
+    if (a == "--scenario")
+      req.scenario_path = v;
+    else if (a == "--set")
+      req.sets.push_back(v);
+    else if (a == "--muscles-times")
+      times = std::max(1, std::atoi(v.c_str()));
+    else if (a == "--runs")
+      runs = std::max(1, std::atoi(v.c_str()));
+    else
+      return usage();
+  }
+  const auto scratch = std::filesystem::temp_directory_path() / "vibwalk_bench_default_scenario";
+  req.out_dir = scratch.string();
+  std::vector<double> rates;
+  for (int r = 0; r < runs; ++r) {
+    Diagnostics diag;
+    auto run = runner::prepare_run(req, diag);
+    if (!run) {
+      std::cerr << diag.format();
+      return 2;
+    }
+    run->snapshot_times.clear();  // compare.sh removes the default scenario's snapshots
+    if (times > 1) multiply_muscles(run->model, times);
+    const runner::RunResult res = runner::execute_run(*run, req, runner::RunHooks{});
+    if (res.end != runner::RunEnd::finished) {
+      std::cerr << "run " << r << " did not finish: " << res.message << "\n";
+      return 1;
+    }
+    rates.push_back(static_cast<double>(res.steps) / res.wall);
+    std::printf("run %d: %zu muscles, %ld steps in %.3f s wall: %.0f steps/s\n", r,
+                run->model.muscles.size(), res.steps, res.wall, rates.back());
+  }
+  std::filesystem::remove_all(scratch);
+  std::vector<double> sorted = rates;
+  std::sort(sorted.begin(), sorted.end());
+  std::printf("steps/s %.0f (median of %d runs)\n", sorted[sorted.size() / 2], runs);
+  return 0;
+}
