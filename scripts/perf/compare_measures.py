@@ -4,8 +4,12 @@
 compare_measures.py A_DIR B_DIR [--rel 0.01] [--deg 1]
 A_DIR and B_DIR hold run folders with the same names (each with a summary.json), or are
 run folders themselves. A measure passes when its values differ by less than --rel of the
-larger magnitude, or by less than the absolute floor of its unit (values near zero); a phase (a key ending in _deg) when it
-differs by less than --deg degrees. Prints the worst measures and every failure; exit 1 if
+larger magnitude, or by less than its absolute floor (values near zero): the floor of its
+unit (FLOORS below), and for a mean also --rel of the largest magnitude of the same signal
+(its std, min, max, peak, rms: a mean near zero of a swinging signal moves by a large
+fraction of itself when the signal moves by a tiny fraction of its size). A phase (a key
+ending in _deg, or unit deg) passes when it differs by less than --deg degrees. A fallen
+case is compared by its fall time (within 0.05 s), not its measures. Prints the worst measures and every failure; exit 1 if
 any measure fails, or if a run finished in one folder and not in the other.
 """
 import json
@@ -108,7 +112,7 @@ def main(argv):
                     failures.append(f"{name}: {key} {x} vs {y}")
                 continue
             d = abs(x - y)
-            if key.endswith("_deg"):
+            if key.endswith("_deg") or unit_of(sa["measures"], key) == "deg":
                 d = min(d, 360 - d % 360) if d > 180 else d
                 if d > worst_deg[0]:
                     worst_deg = (d, f"{name}: {key} {x:.6g} vs {y:.6g}")

@@ -4,6 +4,9 @@ vibwalk_add_test(runner_tests
   test_run.cpp
   test_controller_spec.cpp
 )
+
+vibwalk_add_test(runner_speed_tests test_speed_settings.cpp)
+target_link_libraries(runner_speed_tests PRIVATE vibwalk_runner nlohmann_json::nlohmann_json)
 target_link_libraries(runner_tests PRIVATE vibwalk_runner nlohmann_json::nlohmann_json)
 
 vibwalk_add_test(runner_cli_tests test_run_cli.cpp)
