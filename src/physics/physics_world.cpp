@@ -211,8 +211,7 @@ void PhysicsWorld::step(double h) {
 void PhysicsWorld::coordinate_mobility(const BodyState& state,
                                        std::vector<std::vector<double>>& out) const {
   Impl& impl = *impl_;
-  if (impl.mobility_generation >= 0 &&
-      impl.generation - impl.mobility_generation < std::max(1, options_.mobility_interval)) {
+  if (impl.mobility_generation == impl.generation) {
     out = impl.mobility;
     return;
   }

@@ -78,8 +78,7 @@ struct PhysicsWorld::Impl {
   std::vector<btScalar> unit_force, response;
   bool stepped = false;  ///< Bullet's articulated inertias exist once a step has run
   /// coordinate_mobility's last answer and the generation it was computed in: reused
-  /// within one step (the controllers and the passive moments both ask for it) and for
-  /// PhysicsOptions::mobility_interval steps.
+  /// within one step (a controller and the passive moments both ask for it).
   long generation = 0;  ///< counts set_pose and step calls
   long mobility_generation = -1;
   std::vector<std::vector<double>> mobility;

@@ -1,5 +1,6 @@
 #include "vibwalk/sim/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -18,7 +19,6 @@ PhysicsOptions physics_options(const Model& model, const SimulationOptions& o) {
   p.gravity = model.simulation.gravity;
   p.solver_iterations = o.solver_iterations;
   p.solver_residual_threshold = o.solver_residual_threshold;
-  p.mobility_interval = o.mobility_interval;
   p.platform = o.build_platform;
   p.contact_stiffness = model.platform.contact_stiffness;
   p.contact_damping = model.platform.contact_damping;
@@ -54,6 +54,7 @@ void Simulation::place_initial() {
   next_ = state_;
   commands_.reset(model_);
   steps_ = 0;
+  mobility_.clear();  // recomputed for the new pose
   stop_message_.clear();
 }
 
@@ -75,7 +76,8 @@ bool Simulation::step() {
   const std::vector<std::vector<double>> actuator_torques =
       generalized_forces(model_, subtrees_, state_, commands_);
   // 4. passive joint moments
-  physics_->coordinate_mobility(state_, mobility_);
+  if (mobility_.empty() || steps_ % std::max(1, options_.mobility_interval) == 0)
+    physics_->coordinate_mobility(state_, mobility_);
   const std::vector<std::vector<double>> passive = passive_moments(model_, state_, h_, mobility_);
   for (size_t j = 0; j < passive.size(); ++j)
     for (size_t i = 0; i < passive[j].size(); ++i) commands_.joint_torques[j][i] += passive[j][i];

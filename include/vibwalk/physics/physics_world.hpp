@@ -36,10 +36,6 @@ struct PhysicsOptions {
   /// one iteration is at or below it [N^2 s^2]; 0 (Bullet's default): every iteration runs.
   /// docs/performance.md measures its effect on the study's results.
   double solver_residual_threshold = 0;
-  /// coordinate_mobility is recomputed once every this many steps (1: every step) and
-  /// reused in between: it follows the pose, which moves little in a few ms; 34 of
-  /// Bullet's O(n) solves per computation (docs/performance.md).
-  int mobility_interval = 1;
   double max_coordinate_velocity = 1e4;  ///< [rad/s] Bullet clamps joint rates beyond it
   /// Impulse bound of each joint-limit row and of the hold constraint [N m s].
   double max_limit_impulse = 1e4;

@@ -30,7 +30,12 @@ struct SimulationOptions {
   GuardBounds guard;
   int solver_iterations = 50;            ///< PhysicsOptions::solver_iterations
   double solver_residual_threshold = 0;  ///< PhysicsOptions::solver_residual_threshold
-  int mobility_interval = 1;             ///< PhysicsOptions::mobility_interval
+  /// The passive joint moments' mobility (PhysicsWorld::coordinate_mobility, 34 of
+  /// Bullet's O(n) solves) is recomputed once every this many substeps and reused in
+  /// between (1: every substep). It follows the pose, which moves little in a few ms, and
+  /// enters only the small passive damping's implicit factor. Controllers that ask for the
+  /// mobility get it fresh. docs/performance.md measures it.
+  int mobility_interval = 1;
 };
 
 class Simulation {
