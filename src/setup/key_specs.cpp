@@ -14,8 +14,9 @@ namespace {
 using R = ValueRange;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-R whole_at_least(double lo) {
-  R r = R::at_least(lo);
+/// Whole numbers that fit a counter: in [1, 10^6].
+R whole_count() {
+  R r = R::closed(1, 1e6);
   r.whole = true;
   return r;
 }
@@ -64,6 +65,12 @@ std::vector<KeySpec> make_specs() {
       num("platform.roll.amplitude", "deg", any, "0", "roll about +X: one sine's amplitude"),
       num("platform.roll.frequency", "Hz", nonneg, "0", "the roll sine's frequency"),
       num("platform.roll.phase", "deg", any, "0", "the roll sine's phase"),
+      num("simulation.solver_iterations", "-", whole_count(), "50",
+          "Bullet's constraint solver iterations per substep (docs/performance.md)"),
+      num("simulation.solver_residual_threshold", "N^2 s^2", nonneg, "0",
+          "the solver's early exit on its residual (0: none)"),
+      num("simulation.mobility_interval", "-", whole_count(), "1",
+          "substeps between the passive moments' mobility updates"),
       num("guard.max_speed", "m/s", pos, "50", "divergence guard: a segment's speed"),
       num("guard.max_angular_speed", "rad/s", pos, "500",
           "divergence guard: a segment's angular speed"),
@@ -166,7 +173,7 @@ std::vector<KeySpec> make_specs() {
       model(num("constants.a_min", "-", {0, 1, false, true}, file, "lowest activation")),
       model(num("constants.neural_delay", "s", nonneg, file, "excitation delay")),
       model(num("constants.solver_tolerance", "-", pos, file, "fibre solver tolerance")),
-      model(num("constants.solver_max_iterations", "-", whole_at_least(1), file,
+      model(num("constants.solver_max_iterations", "-", whole_count(), file,
                 "fibre solver iterations")),
       model(num("segment.<SEGMENT>.length", "m", pos, file, "a capsule segment's length")),
       model(num("segment.<SEGMENT>.mass_fraction", "-", unit, file, "share of the body mass")),

@@ -93,9 +93,9 @@ void add_model_keys(Adder& add, Model& m) {
       [&k](const std::string& t) -> std::string {
         double v = 0;
         if (std::string p = parse(t, v); !p.empty()) return p;
-        ValueRange r = key_spec("constants.solver_max_iterations").range;
-        r.hi = 1e6;  // an int
-        if (std::string p = r.problem(v); !p.empty()) return p;
+        if (std::string p = key_spec("constants.solver_max_iterations").range.problem(v);
+            !p.empty())
+          return p;
         k.solver_max_iterations = static_cast<int>(v);
         return "";
       });

@@ -189,6 +189,32 @@ void add_run_keys(Adder& add, Model& m, Scenario& s) {
       roll_into(s, &Sine::frequency, "platform.roll.frequency"));
   add("platform.roll.phase", "platform.roll.phase", roll_of(s, &Sine::phase_deg),
       roll_into(s, &Sine::phase_deg, "platform.roll.phase"));
+  // Bullet's solver and the mobility's reuse (docs/performance.md).
+  const SimulationOptions defaults;
+  auto whole_key = [&add](const std::string& key, std::optional<int>& ref, int fallback) {
+    add(
+        key, key, [&ref, fallback] { return num(ref.value_or(fallback)); },
+        [&ref, key](const std::string& t) -> std::string {
+          double v = 0;
+          if (std::string p = parse(t, v); !p.empty()) return p;
+          if (std::string p = key_spec(key).range.problem(v); !p.empty()) return p;
+          ref = static_cast<int>(v);
+          return "";
+        });
+  };
+  whole_key("simulation.solver_iterations", s.solver_iterations, defaults.solver_iterations);
+  whole_key("simulation.mobility_interval", s.mobility_interval, defaults.mobility_interval);
+  add(
+      "simulation.solver_residual_threshold", "simulation.solver_residual_threshold",
+      [&s, defaults] {
+        return num(s.solver_residual_threshold.value_or(defaults.solver_residual_threshold));
+      },
+      [&s](const std::string& t) -> std::string {
+        double v = 0;
+        const std::string p = number_into(v, "simulation.solver_residual_threshold")(t);
+        if (p.empty()) s.solver_residual_threshold = v;
+        return p;
+      });
   add("guard.max_speed", "guard.max_speed", number_of(s.guard.max_speed),
       number_into(s.guard.max_speed, "guard.max_speed"));
   add("guard.max_angular_speed", "guard.max_angular_speed", number_of(s.guard.max_angular_speed),
