@@ -71,16 +71,23 @@ int main(int argc, char** argv) {
       std::cerr << diag.format();
       return 2;
     }
-    run->snapshot_times.clear();  // compare.sh removes the default scenario's snapshots
-    if (times > 1) multiply_muscles(run->model, times);
-    const runner::RunResult res = runner::execute_run(*run, req, runner::RunHooks{});
+    // A variant of the compiled setup (it is immutable: a copy): no snapshots (compare.sh
+    // removes the default scenario's), and the muscles multiplied.
+    auto variant = std::make_shared<setup::RunSetup>(*run);
+    variant->snapshot_times.clear();
+    if (times > 1) {
+      Model m = *variant->model;
+      multiply_muscles(m, times);
+      variant->model = std::make_shared<const Model>(std::move(m));
+    }
+    const runner::RunResult res = runner::execute_run(variant, req, runner::RunHooks{});
     if (res.end != runner::RunEnd::finished) {
       std::cerr << "run " << r << " did not finish: " << res.message << "\n";
       return 1;
     }
     rates.push_back(static_cast<double>(res.steps) / res.wall);
     std::printf("run %d: %zu muscles, %ld steps in %.3f s wall: %.0f steps/s\n", r,
-                run->model.muscles.size(), res.steps, res.wall, rates.back());
+                variant->model->muscles.size(), res.steps, res.wall, rates.back());
   }
   std::filesystem::remove_all(scratch);
   std::vector<double> sorted = rates;
