@@ -11,8 +11,8 @@
 
 #include "measures_json.hpp"
 #include "progress.hpp"
-#include "summary.hpp"
 #include "run_limits.hpp"
+#include "summary.hpp"
 #include "vibwalk/runner/output_dir.hpp"
 #include "vibwalk/runner/output_files.hpp"
 #include "vibwalk/setup/run.hpp"

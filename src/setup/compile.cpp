@@ -68,7 +68,8 @@ bool apply_overrides(const SetupRequest& request, Scenario& s, Model& m, Diagnos
 bool time_grid(const SetupRequest& request, RunSetup& r, Diagnostics& diag) {
   const Scenario& s = r.scenario;
   const double h = r.substep;
-  for (const std::string& p : {check_step_count(s.duration, h), check_record_rate(s.record.rate, h)})
+  for (const std::string& p :
+       {check_step_count(s.duration, h), check_record_rate(s.record.rate, h)})
     if (!p.empty()) diag.error(s.path, s.simulation_line, p);
   if (diag.has_errors()) return false;
   r.total_steps = std::max(1L, std::lround(s.duration / h));

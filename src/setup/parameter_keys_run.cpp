@@ -4,6 +4,7 @@
 
 #include "parameter_builder.hpp"
 #include "vibwalk/model/names.hpp"
+#include "vibwalk/sim/simulation.hpp"
 #include "xml_reader.hpp"
 
 namespace vibwalk::setup::keys {

@@ -9,10 +9,10 @@
 #include <sstream>
 
 #include "scenario_excitations.hpp"
+#include "vibwalk/io/input_file.hpp"
 #include "vibwalk/model/names.hpp"
 #include "vibwalk/setup/key_specs.hpp"
 #include "vibwalk/setup/scenario.hpp"
-#include "vibwalk/io/input_file.hpp"
 #include "xml_reader.hpp"
 
 namespace vibwalk::setup {

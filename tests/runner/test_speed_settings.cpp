@@ -30,7 +30,8 @@ RunRequest study_case(const std::string& out, const std::vector<std::string>& ex
   // the study's case command (scripts/study/sweep.py), 3 s: the measures skip the first 1 s
   req.sets = {"platform.amplitude=0.005", "platform.frequency=2",
               "platform.phase=90",        "duration=3",
-              "record.rate=100",          "record.channels=com.* seg.sacrum.*"};
+              "record.rate=100",          "record.channels=com.* seg.sacrum.*",
+              "snapshots.times="};
   req.sets.insert(req.sets.end(), extra.begin(), extra.end());
   return req;
 }
@@ -39,7 +40,6 @@ nlohmann::json measures_of(const RunRequest& req) {
   Diagnostics d;
   auto run = prepare_run(req, d);
   if (!run) throw std::runtime_error(d.format());
-  run->snapshot_times.clear();
   const RunResult r = execute_run(run, req, RunHooks{});
   EXPECT_EQ(r.end, RunEnd::finished) << r.message;
   std::ifstream in(req.out_dir + "/summary.json");
