@@ -7,6 +7,7 @@
 
 #include "vibwalk/io/input_file.hpp"
 #include "vibwalk/model/diagnostics.hpp"
+#include "vibwalk/model/loader.hpp"
 #include "vibwalk/model/number_format.hpp"
 #include "vibwalk/render/scene_builder.hpp"
 #include "vibwalk/setup/file_kind.hpp"
@@ -118,6 +119,12 @@ bool Session::load(const std::string& path) {
     return false;
   }
   const bool scenario = setup::is_scenario_file(path);
+  if (!scenario && !setup::is_model_file(path)) {  // not a scenario: the model reader says why
+    Diagnostics diag;
+    load_model(path, diag);
+    errors_ = messages(diag);
+    return false;
+  }
   std::vector<Override> ov;
   PlatformSettings platform = platform_;
   if (!scenario) {

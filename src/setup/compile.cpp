@@ -207,7 +207,8 @@ SetupRequest with_overrides(SetupRequest request, const std::vector<Override>& m
 std::shared_ptr<const RunSetup> compile(const SetupRequest& request, Diagnostics& diag) {
   std::optional<Scenario> scenario;
   std::optional<Model> model;
-  if (!is_scenario_file(request.path)) {
+  const bool model_file = is_model_file(request.path);
+  if (model_file) {
     model = load_model(request.path, diag);
     if (!model) return nullptr;
     scenario = model_only_scenario(*model, request.path);
@@ -223,7 +224,7 @@ std::shared_ptr<const RunSetup> compile(const SetupRequest& request, Diagnostics
     if (!model) return nullptr;
   }
   auto r = std::make_shared<RunSetup>();
-  r->is_model_file = !is_scenario_file(request.path);
+  r->is_model_file = model_file;
   Scenario& s = *scenario;
   Model& m = *model;
   if (!resolve_against_model(s, m, diag)) return nullptr;

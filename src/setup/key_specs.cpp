@@ -3,6 +3,7 @@
 #include "vibwalk/setup/key_specs.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "xml_reader.hpp"
@@ -208,7 +209,13 @@ std::vector<KeySpec> make_specs() {
   };
 }
 
+/// A bound as people write it: whole numbers in full ("1000000", not "1e+06").
 std::string fmt(double v) {
+  if (std::isfinite(v) && std::floor(v) == v && std::fabs(v) < 1e15) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return buf;
+  }
   return xml::format_number(v);
 }
 

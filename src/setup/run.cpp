@@ -86,7 +86,8 @@ bool Run::record() {
   const std::vector<double>& row = current_row();
   for (size_t i = 0; i < row.size(); ++i)
     if (!std::isfinite(row[i])) {
-      non_finite_ = channels_.selected()[i].name;
+      non_finite_ = channels_.selected()[i].name + " = " +
+                    (std::isnan(row[i]) ? "nan" : row[i] > 0 ? "inf" : "-inf");
       return false;
     }
   const Sample s{sim_->steps(), sim_->state(), muscles_->records(), row};

@@ -171,12 +171,12 @@ TEST(StandingMeasures, AccumulatesASyntheticSway) {
   EXPECT_DOUBLE_EQ(r.feet[1].contact_fraction, 1.0);
   EXPECT_NEAR(r.activation_rms[3], 0.1, 1e-12);
   // MoS by hand: in platform coordinates the feet (moving with the body) put the edges at
-  // +-0.19 - 0.5 A sin, and XcoM = -0.5 A sin - 0.5 A w cos / sqrt(g / l), so the right
-  // margin is 0.19 + 0.5 A w k cos and the left 0.19 - 0.5 A w k cos, k = 1 / sqrt(g / l):
-  // min over time 0.19 - 0.5 A w k (at t = 0 and 1 s).
+  // +-0.13 - 0.5 A sin, and XcoM = -0.5 A sin - 0.5 A w cos / sqrt(g / l), so the right
+  // margin is 0.13 + 0.5 A w k cos and the left 0.13 - 0.5 A w k cos, k = 1 / sqrt(g / l):
+  // min over time 0.13 - 0.5 A w k (at t = 0 and 1 s).
   // Hof's l: the COM's height above the ankle joints' centres (issue 18).
   const double k = 1 / std::sqrt(9.81 / r.pendulum_length);
-  EXPECT_NEAR(r.margin_of_stability.min, 0.19 - 0.5 * A * w * k, 1e-9);
+  EXPECT_NEAR(r.margin_of_stability.min, 0.13 - 0.5 * A * w * k, 1e-9);
 }
 
 TEST(StandingMeasures, PendulumLengthIsTheComHeightAboveTheAnkles) {

@@ -61,7 +61,8 @@ class Run {
   /// One substep; records a sample every record_every substeps. False once the guard
   /// stopped the run, or a sample was not finite (nothing recorded then).
   bool step();
-  /// The first recorded channel whose value was NaN or infinite ("" while none was).
+  /// The first recorded channel whose value was NaN or infinite, with it
+  /// ("VAS_L.excitation = nan"; "" while none was).
   const std::string& non_finite() const { return non_finite_; }
   /// The selected channels' values now (time first).
   const std::vector<double>& current_row();
