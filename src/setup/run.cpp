@@ -87,7 +87,9 @@ bool Run::record() {
   for (size_t i = 0; i < row.size(); ++i)
     if (!std::isfinite(row[i])) {
       non_finite_ = channels_.selected()[i].name + " = " +
-                    (std::isnan(row[i]) ? "nan" : row[i] > 0 ? "inf" : "-inf");
+                    (std::isnan(row[i]) ? "nan"
+                     : row[i] > 0       ? "inf"
+                                        : "-inf");
       return false;
     }
   const Sample s{sim_->steps(), sim_->state(), muscles_->records(), row};
