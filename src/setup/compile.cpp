@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "vibwalk/io/input_file.hpp"
 #include "vibwalk/model/loader.hpp"
 #include "vibwalk/model/names.hpp"
 #include "vibwalk/setup/file_kind.hpp"
@@ -216,8 +217,15 @@ std::shared_ptr<const RunSetup> compile(const SetupRequest& request, Diagnostics
     scenario = load_scenario(request.path, diag);
     if (!scenario) return nullptr;
     if (!std::filesystem::is_regular_file(scenario->model_file)) {
+      // Why, in the input reader's words (a missing file, a folder, a device: never read).
+      io::InputError e;
+      io::read_input_file(scenario->model_file, "model file", &e);
+      std::string why = e.message;
+      const std::string prefix = "cannot open the model file: ";
+      if (why.rfind(prefix, 0) == 0) why = why.substr(prefix.size());
       diag.error(scenario->path, scenario->model_line,
-                 "cannot open the model file '" + scenario->model_file + "'");
+                 "cannot open the model file '" + scenario->model_file + "'" +
+                     (why.empty() ? "" : ": " + why));
       return nullptr;
     }
     model = load_model(scenario->model_file, diag);

@@ -3,23 +3,16 @@
 #include <gtest/gtest.h>
 
 #include "model_files.hpp"
+#include "standing_state.hpp"
 #include "vibwalk/model/kinematics.hpp"
 #include "vibwalk/sim/measures/balance.hpp"
 
 namespace vibwalk::measures {
 namespace {
 
-BodyState standing(const Model& m) {
-  BodyState s = BodyState::zeros(m);
-  const auto pose = standing_pose(m, zero_angles(m));
-  for (size_t i = 0; i < pose.size(); ++i) s.segments[i].pose = pose[i];
-  s.com_W = centre_of_mass(m, pose);
-  return s;
-}
-
 TEST(FallOutside, ComBeyondTheFeetsEdgeByHand) {
   const Model& m = test::deleva();
-  BodyState s = standing(m);
+  BodyState s = test::standing_state(m);
   const double l = s.com_W.y();
   // The base's lateral edges are at +-0.13 m (test MarginOfStability.DefaultModelStandingByHand);
   // the COM moved to z = 0.19 m relative (platform at 0.01 m): 0.06 m outside.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "model_files.hpp"
+#include "standing_state.hpp"
 #include "vibwalk/model/kinematics.hpp"
 #include "vibwalk/sim/measures/foot_slip.hpp"
 #include "vibwalk/sim/measures/standing_measures.hpp"
@@ -37,21 +38,13 @@ TEST(FootSlip, NeverLoadedHasNoSlipAndEveryIntervalUnloaded) {
   EXPECT_DOUBLE_EQ(f.unloaded_time(), 0.75);
 }
 
-BodyState standing(const Model& m) {
-  BodyState s = BodyState::zeros(m);
-  const auto pose = standing_pose(m, zero_angles(m));
-  for (size_t i = 0; i < pose.size(); ++i) s.segments[i].pose = pose[i];
-  s.com_W = centre_of_mass(m, pose);
-  return s;
-}
-
 TEST(StandingMeasuresSlip, RightFootSlidesSixMillimetresUnderLoad) {
   const Model& m = test::deleva();
   const double weight = m.total_mass() * 9.81;
   const int foot_r = m.segment_index("foot_r");
   ASSERT_GE(foot_r, 0);
   StandingMeasures sm(m);
-  const BodyState s0 = standing(m);
+  const BodyState s0 = test::standing_state(m);
   // 11 samples 0.01 s apart on a platform moved 2 mm: the left foot carries 60% of the
   // weight and moves with the platform; the right foot carries 40% and slides 0.6 mm per
   // sample relative to the platform along z, for 6 mm; then two samples at 5% (unloaded)
@@ -80,7 +73,7 @@ TEST(StandingMeasuresSlip, FourMillimetresIsNotSlipped) {
   const Model& m = test::deleva();
   const int foot_l = m.segment_index("foot_l");
   StandingMeasures sm(m);
-  const BodyState s0 = standing(m);
+  const BodyState s0 = test::standing_state(m);
   for (int i = 0; i <= 4; ++i) {
     BodyState s = s0;
     s.time = 0.01 * i;

@@ -242,5 +242,14 @@ TEST(Parameters, MissingModelFileNamesTheScenarioLine) {
       "</vibwalk_scenario>\n");
   EXPECT_EQ(prepare_error(s, {}),
             s + ":2: error: cannot open the model file '" +
-                std::filesystem::path(dir + "/nope.xml").lexically_normal().string() + "'\n");
+                std::filesystem::path(dir + "/nope.xml").lexically_normal().string() +
+                "': No such file or directory\n");
+  // A device is refused before it is read, with the reason (issue 20).
+  const std::string z = test::write_file(
+      dir + "/z.xml",
+      "<vibwalk_scenario>\n  <model file=\"/dev/zero\"/>\n  <simulation duration=\"1\"/>\n"
+      "</vibwalk_scenario>\n");
+  EXPECT_EQ(prepare_error(z, {}),
+            z + ":2: error: cannot open the model file '/dev/zero': the model file is a "
+                "device, not a regular file\n");
 }
