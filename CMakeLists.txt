@@ -13,6 +13,11 @@ option(VIBWALK_WERROR "Treat compiler warnings as errors" OFF)
 option(VIBWALK_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VIBWALK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(VIBWALK_BUILD_GUI "Build the GLFW + Dear ImGui window (vibwalk)" ON)
+option(VIBWALK_BUILD_PYTHON "Build the Python module (import vibwalk; pybind11)" ON)
+
+# Every library also goes into the Python extension (a shared object) and the fuzz
+# targets, so all code is position-independent.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # Warnings for our own targets only (dependencies are included as system headers).
 add_library(vibwalk_warnings INTERFACE)
@@ -50,7 +55,11 @@ add_subdirectory(src/sim/measures)
 add_subdirectory(src/setup)
 add_subdirectory(src/runner)
 add_subdirectory(src/render)
+add_subdirectory(src/frames)
 add_subdirectory(src/cli)
+if(VIBWALK_BUILD_PYTHON)
+  add_subdirectory(src/python)
+endif()
 if(VIBWALK_BUILD_GUI)
   add_subdirectory(src/app)
 endif()

@@ -8,7 +8,7 @@
 #include <iostream>
 #include <string>
 
-#include "offscreen_frames.hpp"
+#include "vibwalk/frames/offscreen_frames.hpp"
 #include "vibwalk/model/loader.hpp"
 #include "vibwalk/runner/run.hpp"
 #include "vibwalk/setup/parameters.hpp"
@@ -83,7 +83,7 @@ int run_command(int argc, char** argv, int first) {
   // (exit 1), instead of killing the run with SIGXFSZ.
   std::signal(SIGXFSZ, SIG_IGN);
 
-  OffscreenFrames frames;
+  frames::OffscreenFrames frames;
   runner::RunHooks hooks;
   hooks.should_stop = [] { return g_signal != 0; };
   hooks.interrupt_exit_code = [] { return 128 + (g_signal != 0 ? int(g_signal) : SIGINT); };

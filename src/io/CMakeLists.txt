@@ -5,4 +5,3 @@ add_library(vibwalk_io STATIC
 )
 target_include_directories(vibwalk_io PUBLIC "${PROJECT_SOURCE_DIR}/include")
 target_link_libraries(vibwalk_io PRIVATE vibwalk_warnings)
-set_target_properties(vibwalk_io PROPERTIES POSITION_INDEPENDENT_CODE ON)

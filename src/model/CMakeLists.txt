@@ -16,4 +16,3 @@ target_include_directories(vibwalk_model PUBLIC "${PROJECT_SOURCE_DIR}/include"
 target_link_libraries(vibwalk_model
   PUBLIC Eigen3::Eigen vibwalk_io
   PRIVATE tinyxml2::tinyxml2 nlohmann_json::nlohmann_json vibwalk_warnings)
-set_target_properties(vibwalk_model PROPERTIES POSITION_INDEPENDENT_CODE ON)

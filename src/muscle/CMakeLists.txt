@@ -16,4 +16,3 @@ add_library(vibwalk_muscle STATIC
 )
 target_include_directories(vibwalk_muscle PUBLIC "${PROJECT_SOURCE_DIR}/include")
 target_link_libraries(vibwalk_muscle PUBLIC vibwalk_model Eigen3::Eigen PRIVATE vibwalk_warnings)
-set_target_properties(vibwalk_muscle PROPERTIES POSITION_INDEPENDENT_CODE ON)

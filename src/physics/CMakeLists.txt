@@ -10,4 +10,3 @@ add_library(vibwalk_physics STATIC
 )
 target_include_directories(vibwalk_physics PUBLIC "${PROJECT_SOURCE_DIR}/include")
 target_link_libraries(vibwalk_physics PUBLIC vibwalk_model PRIVATE PkgConfig::BULLET vibwalk_warnings)
-set_target_properties(vibwalk_physics PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -16,4 +16,3 @@ target_link_libraries(vibwalk_runner
   PRIVATE tinyxml2::tinyxml2 nlohmann_json::nlohmann_json vibwalk_warnings)
 set_source_files_properties(summary.cpp PROPERTIES COMPILE_DEFINITIONS
   "VIBWALK_GIT_COMMIT=\"${VIBWALK_GIT_COMMIT}\";VIBWALK_VERSION=\"${PROJECT_VERSION}\";VIBWALK_BULLET_VERSION=\"${BULLET_VERSION}\"")
-set_target_properties(vibwalk_runner PROPERTIES POSITION_INDEPENDENT_CODE ON)

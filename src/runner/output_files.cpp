@@ -52,9 +52,16 @@ bool OutputFiles::write_row(const std::vector<double>& values) {
   ok_ = ok_ && csv_.write(line_);
   std::replace(line_.begin(), line_.end(), ',', '\t');
   ok_ = ok_ && sto_rows_.write(line_);
-  for (size_t i = 0; i < values.size() && i < stats_.size(); ++i) {
-    ChannelStats& s = stats_[i];
-    if (rows_ == 0) {
+  add_to_stats(stats_, values, rows_);
+  ++rows_;
+  return ok_;
+}
+
+void add_to_stats(std::vector<ChannelStats>& stats, const std::vector<double>& values,
+                  long rows_before) {
+  for (size_t i = 0; i < values.size() && i < stats.size(); ++i) {
+    ChannelStats& s = stats[i];
+    if (rows_before == 0) {
       s.min = s.max = values[i];
     } else {
       s.min = std::min(s.min, values[i]);
@@ -62,8 +69,6 @@ bool OutputFiles::write_row(const std::vector<double>& values) {
     }
     s.final = values[i];
   }
-  ++rows_;
-  return ok_;
 }
 
 bool OutputFiles::finish(std::string* error) {

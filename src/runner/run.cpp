@@ -51,6 +51,19 @@ class FileWriter : public SampleObserver {
   bool ok_ = true;
 };
 
+/// Without an output folder: the channels' min, max and final value for the summary.
+class StatsKeeper : public SampleObserver {
+ public:
+  explicit StatsKeeper(size_t channels) : stats_(channels) {}
+  void on_sample(const Sample& s) override { add_to_stats(stats_, s.row, rows_++); }
+  long rows() const { return rows_; }
+  const std::vector<ChannelStats>& stats() const { return stats_; }
+
+ private:
+  std::vector<ChannelStats> stats_;
+  long rows_ = 0;
+};
+
 }  // namespace
 
 std::shared_ptr<const setup::RunSetup> prepare_run(const RunRequest& request, Diagnostics& diag) {
@@ -92,23 +105,26 @@ RunResult execute_run(std::shared_ptr<const setup::RunSetup> setup, const RunReq
   const RecordChannels& channels = run->channels();
 
   const std::string dir = request.out_dir;
-  OutputLock lock;  // held until summary.json is written
+  const bool write = !dir.empty();  // else nothing is written (Python's out=None)
+  OutputLock lock;                  // held until summary.json is written
   std::string error;
-  if (!prepare_output_dir(dir, lock, &error)) {
+  if (write && !prepare_output_dir(dir, lock, &error)) {
     r.exit_code = kExitBadInput;
     r.end = RunEnd::failed;
     r.message = error;
     return r;
   }
   OutputFiles files;
-  if (!files.open(dir, channels.selected(), &error)) {
+  if (write && !files.open(dir, channels.selected(), &error)) {
     r.exit_code = kExitFailed;
     r.end = RunEnd::failed;
     r.message = error;
     return r;
   }
   FileWriter writer(files);
-  run->add_observer(&writer);
+  StatsKeeper kept(channels.selected().size());
+  run->add_observer(write ? static_cast<SampleObserver*>(&writer) : &kept);
+  for (SampleObserver* o : hooks.observers) run->add_observer(o);
   std::vector<std::string> warnings = setup->warnings;
   std::vector<std::string> snapshots_written;
 
@@ -126,7 +142,10 @@ RunResult execute_run(std::shared_ptr<const setup::RunSetup> setup, const RunReq
     warnings.push_back(what);
     if (hooks.progress) *hooks.progress << "vibwalk-run: warning: " << what << "\n";
   };
-  if ((!snaps.empty() || video) && !renderer) {
+  if (!write) {  // no folder, no frames: nothing to warn about
+    snaps.clear();
+    video = false;
+  } else if ((!snaps.empty() || video) && !renderer) {
     frame_warning("no off-screen renderer: snapshots and video frames are not written");
     snaps.clear();
     video = false;
@@ -213,21 +232,21 @@ RunResult execute_run(std::shared_ptr<const setup::RunSetup> setup, const RunReq
   progress.clear();
   r.steps = sim->steps();
   r.simulated = sim->time();
-  r.rows = files.rows();
-  if (!writer.ok() && r.end == RunEnd::finished) {
+  r.rows = write ? files.rows() : kept.rows();
+  if (write && !writer.ok() && r.end == RunEnd::finished) {
     r.end = RunEnd::failed;
     r.message = dir + ": error: writing the channel files failed";
   }
-  if (!files.finish(&error)) {
+  if (write && !files.finish(&error)) {
     r.end = RunEnd::failed;
     r.message = error;
   }
 
   nlohmann::ordered_json outputs;
-  outputs["csv"] = "channels.csv";
-  outputs["sto"] = "channels.sto";
+  outputs["csv"] = write ? nlohmann::ordered_json("channels.csv") : nlohmann::ordered_json();
+  outputs["sto"] = write ? nlohmann::ordered_json("channels.sto") : nlohmann::ordered_json();
   outputs["snapshots"] = snapshots_written;
-  if (request.video_fps > 0 && renderer && !renderer_failed) {
+  if (write && request.video_fps > 0 && renderer && !renderer_failed) {
     bool written = false;
     const std::string what = renderer->end_video(dir + "/video.mp4", &written);
     outputs["frames"] = "frames";
@@ -263,11 +282,12 @@ RunResult execute_run(std::shared_ptr<const setup::RunSetup> setup, const RunReq
                   request,
                   r,
                   channels.selected(),
-                  files.stats(),
+                  write ? files.stats() : kept.stats(),
                   warnings,
                   outputs,
                   run->measures() ? &measures_out : nullptr};
-  if (!write_file_atomically(dir + "/summary.json", summary_json(in), &error)) {
+  r.summary = summary_json(in);
+  if (write && !write_file_atomically(dir + "/summary.json", r.summary, &error)) {
     r.end = RunEnd::failed;
     r.exit_code = kExitFailed;
     r.message = error;
@@ -275,34 +295,50 @@ RunResult execute_run(std::shared_ptr<const setup::RunSetup> setup, const RunReq
   return r;
 }
 
-int run_scenario(const RunRequest& request, const RunHooks& hooks, std::ostream& err) {
+RunOutcome run_request(const RunRequest& request, const RunHooks& hooks) {
+  RunOutcome out;
   Diagnostics diag;
   auto setup = prepare_run(request, diag);
-  err << diag.format();
-  if (!setup) return kExitBadInput;
-  RunResult r;
+  out.messages = diag.format();
+  if (!setup) {
+    out.exit_code = kExitBadInput;
+    return out;
+  }
   try {
-    r = execute_run(setup, request, hooks);
+    out.result = execute_run(setup, request, hooks);
   } catch (const std::exception& e) {
     // Last defence: a value no check caught made a constructor throw (std::invalid_argument
     // from the muscle or controller set-up: bad input). Nothing half-written stays: the
     // .part files are removed as they unwind.
     const bool bad_input = dynamic_cast<const std::invalid_argument*>(&e) != nullptr;
-    err << request.scenario_path << ": error: " << e.what() << "\n";
-    return bad_input ? kExitBadInput : kExitFailed;
+    out.messages += request.scenario_path + ": error: " + e.what() + "\n";
+    out.exit_code = bad_input ? kExitBadInput : kExitFailed;
+    out.result.reset();
+    return out;
   }
-  if (r.exit_code == kExitBadInput) {
-    err << r.message << "\n";
-    return r.exit_code;
+  out.exit_code = out.result->exit_code;
+  if (out.exit_code == kExitBadInput) {
+    out.messages += out.result->message + "\n";
+    out.result.reset();
   }
+  return out;
+}
+
+std::string final_line(const RunRequest& request, const RunResult& r) {
   char line[256];
   std::snprintf(line, sizeof line,
                 "%.3f s simulated in %.2f s (real-time factor %.3g), %ld steps, %ld rows",
                 r.simulated, r.wall, r.wall > 0 ? r.simulated / r.wall : 0.0, r.steps, r.rows);
-  err << "vibwalk-run: " << to_string(r.end) << ": " << line;
-  if (!r.message.empty()) err << "; " << r.message;
-  err << " -> " << request.out_dir << "\n";
-  return r.exit_code;
+  std::string s = std::string("vibwalk-run: ") + to_string(r.end) + ": " + line;
+  if (!r.message.empty()) s += "; " + r.message;
+  return s + " -> " + request.out_dir + "\n";
+}
+
+int run_scenario(const RunRequest& request, const RunHooks& hooks, std::ostream& err) {
+  const RunOutcome out = run_request(request, hooks);
+  err << out.messages;
+  if (out.result) err << final_line(request, *out.result);
+  return out.exit_code;
 }
 
 }  // namespace vibwalk::runner

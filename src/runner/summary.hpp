@@ -8,6 +8,7 @@
 
 #include "vibwalk/runner/output_files.hpp"
 #include "vibwalk/runner/run.hpp"
+#include "vibwalk/runner/version.hpp"
 
 namespace vibwalk::runner {
 
@@ -24,10 +25,5 @@ struct SummaryInput {
 };
 
 std::string summary_json(const SummaryInput& in);
-
-/// Build provenance: git commit (CMake's VIBWALK_GIT_COMMIT), version, Bullet version.
-const char* vibwalk_git_commit();
-const char* vibwalk_version();
-const char* bullet_version();
 
 }  // namespace vibwalk::runner

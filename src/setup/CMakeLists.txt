@@ -22,4 +22,3 @@ target_include_directories(vibwalk_setup PUBLIC "${PROJECT_SOURCE_DIR}/include"
 target_link_libraries(vibwalk_setup
   PUBLIC vibwalk_sim vibwalk_control vibwalk_measures vibwalk_model vibwalk_muscle
   PRIVATE tinyxml2::tinyxml2 vibwalk_warnings)
-set_target_properties(vibwalk_setup PROPERTIES POSITION_INDEPENDENT_CODE ON)

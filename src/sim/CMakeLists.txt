@@ -12,4 +12,3 @@ add_library(vibwalk_sim STATIC
 )
 target_include_directories(vibwalk_sim PUBLIC "${PROJECT_SOURCE_DIR}/include")
 target_link_libraries(vibwalk_sim PUBLIC vibwalk_physics vibwalk_muscle vibwalk_model PRIVATE vibwalk_warnings)
-set_target_properties(vibwalk_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)

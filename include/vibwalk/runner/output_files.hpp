@@ -19,6 +19,10 @@ struct ChannelStats {
   double min = 0, max = 0, final = 0;
 };
 
+/// Adds one row (values in channel order) to the stats; `rows_before` rows came before it.
+void add_to_stats(std::vector<ChannelStats>& stats, const std::vector<double>& values,
+                  long rows_before);
+
 class OutputFiles {
  public:
   OutputFiles() = default;

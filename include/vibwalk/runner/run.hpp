@@ -15,6 +15,7 @@
 #include "vibwalk/model/model.hpp"
 #include "vibwalk/setup/run_setup.hpp"
 #include "vibwalk/sim/muscle_set.hpp"
+#include "vibwalk/sim/sample_observer.hpp"
 #include "vibwalk/sim/simulation.hpp"
 
 namespace vibwalk::runner {
@@ -29,6 +30,8 @@ constexpr int kExitInterrupted = 130;  ///< SIGINT (128 + 2); SIGTERM gives 143
 
 struct RunRequest {
   std::string scenario_path;
+  /// Empty: nothing is written (Python's `out=None`); the summary is only returned
+  /// (RunResult::summary) and the samples go only to RunHooks::observers.
   std::string out_dir;
   std::vector<std::string> sets;       ///< "key=value", applied in order after the scenario
   std::vector<double> snapshot_times;  ///< [s], besides the scenario's
@@ -64,6 +67,8 @@ struct RunHooks {
   bool progress_is_terminal = false;  ///< live progress line (else one line at the end)
   /// For tests: behave as interrupted once the simulated time reaches it (< 0: never).
   double stop_at = -1;
+  /// Get every recorded sample after the channel files do (not owned; Python's columns).
+  std::vector<SampleObserver*> observers;
 };
 
 enum class RunEnd { finished, interrupted, diverged, failed, fell };
@@ -80,13 +85,30 @@ struct RunResult {
   double fall_time = -1;  ///< [s] first sample that fell (measures), -1: none
   long steps = 0, rows = 0;
   double simulated = 0, wall = 0;
+  std::string summary;  ///< the summary.json text (also without an output folder)
 };
 
 /// Runs a compiled setup and writes DIR (created if needed).
 RunResult execute_run(std::shared_ptr<const setup::RunSetup> setup, const RunRequest& request,
                       const RunHooks& hooks);
 
-/// prepare_run + execute_run; diagnostics to `err`. Returns the exit code.
+/// What a whole run came to, for every front end: vibwalk-run prints `messages` to stderr
+/// and returns `exit_code`; Python raises InputError(messages) on kExitBadInput.
+struct RunOutcome {
+  int exit_code = kExitOk;
+  /// The compile's diagnostics (warnings too), or the bad-input / failure message; each
+  /// line ends in a newline.
+  std::string messages;
+  std::optional<RunResult> result;  ///< set once the run started (not for bad input)
+};
+
+/// prepare_run + execute_run, every exception turned into its exit code and message.
+RunOutcome run_request(const RunRequest& request, const RunHooks& hooks);
+
+/// The last line vibwalk-run prints: "vibwalk-run: finished: 10.000 s simulated in ...".
+std::string final_line(const RunRequest& request, const RunResult& result);
+
+/// run_request; messages and the final line to `err`. Returns the exit code.
 int run_scenario(const RunRequest& request, const RunHooks& hooks, std::ostream& err);
 
 }  // namespace vibwalk::runner

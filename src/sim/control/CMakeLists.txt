@@ -6,4 +6,3 @@ add_library(vibwalk_control STATIC
 )
 target_include_directories(vibwalk_control PUBLIC "${PROJECT_SOURCE_DIR}/include")
 target_link_libraries(vibwalk_control PUBLIC vibwalk_sim PRIVATE vibwalk_warnings)
-set_target_properties(vibwalk_control PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -9,4 +9,3 @@ add_library(vibwalk_measures STATIC
 )
 target_include_directories(vibwalk_measures PUBLIC "${PROJECT_SOURCE_DIR}/include")
 target_link_libraries(vibwalk_measures PUBLIC vibwalk_sim PRIVATE vibwalk_warnings)
-set_target_properties(vibwalk_measures PROPERTIES POSITION_INDEPENDENT_CODE ON)

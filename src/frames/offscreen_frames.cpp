@@ -1,8 +1,8 @@
-#include "offscreen_frames.hpp"
+#include "vibwalk/frames/offscreen_frames.hpp"
 
 #include "vibwalk/render/scene_builder.hpp"
 
-namespace vibwalk::cli {
+namespace vibwalk::frames {
 
 render::Scene frame_scene(const runner::FrameContext& frame) {
   std::vector<SegmentPose> poses;
@@ -63,4 +63,4 @@ std::string OffscreenFrames::end_video(const std::string& mp4_path, bool* writte
   return std::to_string(writer_->frame_count()) + " frames; " + v.message;
 }
 
-}  // namespace vibwalk::cli
+}  // namespace vibwalk::frames

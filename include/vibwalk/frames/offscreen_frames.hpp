@@ -12,7 +12,7 @@
 #include "vibwalk/render/scene.hpp"
 #include "vibwalk/runner/run.hpp"
 
-namespace vibwalk::cli {
+namespace vibwalk::frames {
 
 /// The scene of one frame: segment poses, muscle paths with activations and forces, the
 /// centre of mass, ground reaction force arrows at the centres of pressure, the platform.
@@ -35,4 +35,4 @@ class OffscreenFrames : public runner::FrameRenderer {
   std::optional<render::Camera> video_camera_;
 };
 
-}  // namespace vibwalk::cli
+}  // namespace vibwalk::frames
