@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev clang-format
   xvfb xauth gnuplot-nox
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-cmaes python3-distributed
 )
 
 missing=()
