@@ -18,7 +18,7 @@ using test::deleva;
 
 SimulationOptions held() {
   SimulationOptions o;
-  o.base = BaseMode::fixed;
+  o.root_held = true;
   return o;
 }
 

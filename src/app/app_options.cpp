@@ -61,7 +61,7 @@ std::optional<AppOptions> parse_app_options(const std::vector<std::string>& args
         return std::nullopt;
       }
     } else if (a == "--free") {
-      o.free_root = true;
+      o.root_held = false;
     } else if (a == "--posture") {
       o.posture = true;
     } else if (!a.empty() && a[0] != '-' && o.model_path.empty()) {

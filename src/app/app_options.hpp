@@ -12,9 +12,9 @@ struct AppOptions {
   int frames = -1;         ///< render this many frames, then exit (-1: until closed)
   std::string screenshot;  ///< save the last frame here as PNG
   int width = 1280, height = 720;
-  int samples = 4;         ///< multisampling of the window (0 = off)
-  bool free_root = false;  ///< start with the sacrum free instead of held
-  bool posture = false;    ///< start with the posture PD controller on
+  int samples = 4;        ///< multisampling of the window (0 = off)
+  bool root_held = true;  ///< false (--free): start with the sacrum free instead of held
+  bool posture = false;   ///< start with the posture PD controller on
   bool help = false;
 };
 

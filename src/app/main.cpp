@@ -38,7 +38,7 @@ int run(const vibwalk::app::AppOptions& opt) {
     return 1;
   }
   app::Session session;
-  session.sim_settings().hold_sacrum = !opt.free_root;
+  session.sim_settings().root_held = opt.root_held;
   session.sim_settings().posture_pd = opt.posture;
   const bool opened =
       opt.model_path.empty() ? session.open_default() : session.open(opt.model_path);

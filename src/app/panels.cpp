@@ -42,7 +42,7 @@ void simulation_section(Session& s, const FrameInfo& frame) {
     st.solver = solver == 0 ? std::nullopt : std::optional<SolverKind>(SolverKind(solver - 1));
     s.apply_sim_settings();
   }
-  if (ImGui::Checkbox("hold sacrum", &st.hold_sacrum)) s.apply_sim_settings();
+  if (ImGui::Checkbox("hold sacrum", &st.root_held)) s.apply_sim_settings();
   ImGui::SameLine();
   if (ImGui::Checkbox(s.reflex_scenario() ? "posture reflexes" : "posture PD", &st.posture_pd))
     s.apply_sim_settings();

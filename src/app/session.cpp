@@ -129,7 +129,7 @@ bool Session::load(const std::string& path) {
   PlatformSettings platform = platform_;
   if (!scenario) {
     // A model file alone runs with the window's settings.
-    put(ov, "root", settings_.hold_sacrum ? "held" : "free");
+    put(ov, "root", settings_.root_held ? "held" : "free");
     if (settings_.posture_pd) put(ov, "controller", "pd_posture");
     // A model file alone gets the standing scenarios' law, so that a rescaled subject
     // stands (issue 18, docs/posture-control.md); its gains follow the subject.
@@ -176,7 +176,7 @@ void Session::panels_from_setup(bool keep_sliders) {
   const setup::Scenario& sc = su.scenario;
   settings_.substep = su.substep;
   settings_.solver = sc.solver;
-  settings_.hold_sacrum = sc.root_held;
+  settings_.root_held = sc.root_held;
   settings_.posture_pd = sc.controller != "none";
   if (is_scenario_)
     settings_.record_rate = 1.0 / (static_cast<double>(su.record_every) * su.substep);
@@ -300,8 +300,8 @@ void Session::apply_sim_settings() {
   if (settings_ == applied_settings_) return;
   std::vector<Override> ov = overrides_;
   if (settings_.substep != applied_settings_.substep) put(ov, "substep", number(settings_.substep));
-  if (settings_.hold_sacrum != applied_settings_.hold_sacrum)
-    put(ov, "root", settings_.hold_sacrum ? "held" : "free");
+  if (settings_.root_held != applied_settings_.root_held)
+    put(ov, "root", settings_.root_held ? "held" : "free");
   if (settings_.posture_pd != applied_settings_.posture_pd) {
     const std::string own = scenario_controller_ != "none" ? scenario_controller_ : "pd_posture";
     put(ov, "controller", settings_.posture_pd ? own : "none");

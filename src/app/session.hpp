@@ -35,7 +35,7 @@ struct SimSettings {
   double substep = 1e-3;    ///< [s]
   /// Solver of every muscle: unset = each muscle's own (Model::muscles[i].solver).
   std::optional<SolverKind> solver;
-  bool hold_sacrum = true;  ///< BaseMode::fixed: the root segment held in space
+  bool root_held = true;  ///< the root segment held in space (key root=held)
   /// Posture control: the opened scenario's controller (joint PD with its gains, or the
   /// muscle reflexes of a <controller kind="reflex">), else the joint PD with the default
   /// gains; under PD the sliders keep the muscles, under reflexes the reflexes drive them.
@@ -44,7 +44,7 @@ struct SimSettings {
   double record_rate = 100;    ///< [Hz] rows of the recorded CSV
   bool operator==(const SimSettings& o) const {
     return running == o.running && target_rtf == o.target_rtf && substep == o.substep &&
-           solver == o.solver && hold_sacrum == o.hold_sacrum && posture_pd == o.posture_pd &&
+           solver == o.solver && root_held == o.root_held && posture_pd == o.posture_pd &&
            max_frame_sim == o.max_frame_sim && record_rate == o.record_rate;
   }
 };

@@ -122,7 +122,7 @@ void build_body(const Model& model, const PhysicsOptions& options, PhysicsWorld:
   }
 
   const Segment& base = model.segments[root];
-  const int held = options.base == BaseMode::fixed ? options.held_segment : -1;
+  const int held = options.root_held ? options.held_segment : -1;
   if (held >= ns) throw std::invalid_argument("held segment index out of range");
   const bool fixed_base = held == root;
   impl.body =
@@ -297,7 +297,7 @@ void build_body(const Model& model, const PhysicsOptions& options, PhysicsWorld:
   }
 
   // --- platform: kinematic box, top at y = 0 ---
-  if (options.platform) {
+  if (options.build_platform) {
     const Eigen::Vector3d half = 0.5 * model.platform.size;
     impl.platform_half_height = half.y();
     impl.platform_shape = std::make_unique<btBoxShape>(to_bt(half));

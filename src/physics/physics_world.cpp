@@ -17,7 +17,7 @@ PhysicsWorld::Impl::~Impl() {
   if (body) world.removeMultiBody(body.get());
 }
 
-btTransform PhysicsWorld::Impl::platform_transform(const PlatformPose& pose) const {
+btTransform PhysicsWorld::Impl::platform_transform(const PlatformState& pose) const {
   // Rotate by roll about +X through the top surface's centre line (0, 0, z).
   const Eigen::Matrix3d R =
       Eigen::AngleAxisd(pose.roll, Eigen::Vector3d::UnitX()).toRotationMatrix();
@@ -122,20 +122,23 @@ void PhysicsWorld::set_root_velocity(const Eigen::Vector3d& v_W, const Eigen::Ve
   impl_->body->setBaseOmega(to_bt(w_W));
 }
 
-PlatformPose PhysicsWorld::platform_pose() const {
+PlatformState PhysicsWorld::platform_pose() const {
   if (!impl_->platform) return {};
   const btTransform& tr = impl_->platform->getWorldTransform();
   const Eigen::Matrix3d R = to_eigen(tr.getBasis());
   const Eigen::Vector3d top =
       to_eigen(tr.getOrigin()) + R * Eigen::Vector3d(0, impl_->platform_half_height, 0);
-  return {top.z(), std::atan2(R(2, 1), R(1, 1))};
+  PlatformState pose;
+  pose.z = top.z();
+  pose.roll = std::atan2(R(2, 1), R(1, 1));
+  return pose;
 }
 
-void PhysicsWorld::set_platform(const PlatformPose& pose) {
+void PhysicsWorld::set_platform(const PlatformState& pose) {
   if (impl_->platform) impl_->platform_motion->setWorldTransform(impl_->platform_transform(pose));
 }
 
-void PhysicsWorld::teleport_platform(const PlatformPose& pose) {
+void PhysicsWorld::teleport_platform(const PlatformState& pose) {
   if (!impl_->platform) return;
   const btTransform tr = impl_->platform_transform(pose);
   impl_->platform_motion->setWorldTransform(tr);

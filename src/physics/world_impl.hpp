@@ -84,7 +84,7 @@ struct PhysicsWorld::Impl {
   std::vector<std::vector<double>> mobility;
 
   ~Impl();
-  btTransform platform_transform(const PlatformPose& pose) const;
+  btTransform platform_transform(const PlatformState& pose) const;
 };
 
 /// Builds the multibody, colliders, limits and platform into `impl` (body_builder.cpp).

@@ -119,7 +119,7 @@ bool run_options(RunSetup& r, Diagnostics& diag) {
   const Model& m = *r.model;
   SimulationOptions& o = r.options;
   o.substep = r.substep;
-  o.base = s.root_held ? BaseMode::fixed : BaseMode::floating;
+  o.root_held = s.root_held;
   o.held_segment = s.root_held ? std::max(0, m.segment_index(s.held_segment)) : 0;
   o.guard = s.guard;
   if (s.solver_iterations) o.solver_iterations = *s.solver_iterations;
@@ -131,7 +131,7 @@ bool run_options(RunSetup& r, Diagnostics& diag) {
     diag.error(s.path, s.platform.line, "cannot read the platform CSV: " + error);
     return false;
   }
-  o.platform = *motion;
+  o.platform_motion = *motion;
   o.build_platform = s.platform.kind != PlatformKind::none;
   std::map<std::string, double> deg(s.initial_deg.begin(), s.initial_deg.end());
   std::string unknown;

@@ -98,7 +98,7 @@ bool Run::record() {
 }
 
 void Run::change_platform(std::shared_ptr<const RunSetup> setup) {
-  sim_->set_platform_motion(setup->options.platform);
+  sim_->set_platform_motion(setup->options.platform_motion);
   setup_ = std::move(setup);
 }
 

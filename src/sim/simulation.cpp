@@ -13,13 +13,13 @@ namespace {
 
 PhysicsOptions physics_options(const Model& model, const SimulationOptions& o) {
   PhysicsOptions p;
-  p.base = o.base;
+  p.root_held = o.root_held;
   p.held_segment = o.held_segment;
   p.leg_self_collision = o.leg_self_collision.value_or(model.simulation.leg_self_collision);
   p.gravity = model.simulation.gravity;
   p.solver_iterations = o.solver_iterations;
   p.solver_residual_threshold = o.solver_residual_threshold;
-  p.platform = o.build_platform;
+  p.build_platform = o.build_platform;
   p.contact_stiffness = model.platform.contact_stiffness;
   p.contact_damping = model.platform.contact_damping;
   return p;
@@ -48,8 +48,8 @@ void Simulation::place_initial() {
   if (q.empty()) q = zero_angles(*model_);
   const std::vector<SegmentPose> pose = standing_pose(*model_, q);
   physics_->set_pose(pose, q);
-  const PlatformState p0 = options_.platform.at(0.0);
-  physics_->teleport_platform({p0.z, p0.roll});
+  const PlatformState p0 = options_.platform_motion.at(0.0);
+  physics_->teleport_platform(p0);
   state_ = BodyState::zeros(*model_);
   physics_->read_state(h_, state_);
   state_.time = 0;
@@ -71,8 +71,8 @@ bool Simulation::step() {
   const double t = state_.time;
   const double t1 = static_cast<double>(steps_ + 1) * h_;  // no drift from summing h
   // 1. platform at t + h
-  const PlatformState p1 = options_.platform.at(t1);
-  physics_->set_platform({p1.z, p1.roll});
+  const PlatformState p1 = options_.platform_motion.at(t1);
+  physics_->set_platform(p1);
   // 2.-3. actuators (controllers, muscles)
   commands_.reset(*model_);
   for (Actuator* a : actuators_) a->apply(t, h_, state_, commands_);

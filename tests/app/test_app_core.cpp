@@ -31,7 +31,7 @@ TEST(AppOptions, PositionalFileAndFree) {
   const auto o = parse_app_options({"scenarios/sway.xml", "--free", "--msaa", "0"}, &error);
   ASSERT_TRUE(o.has_value()) << error;
   EXPECT_EQ(o->model_path, "scenarios/sway.xml");
-  EXPECT_TRUE(o->free_root);
+  EXPECT_FALSE(o->root_held);
   EXPECT_FALSE(parse_app_options({"a.xml", "b.xml"}, &error).has_value());
   EXPECT_EQ(error, "unknown option: b.xml");
 }

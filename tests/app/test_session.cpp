@@ -38,7 +38,7 @@ TEST(Session, OpensTheModelWithTheSacrumHeld) {
   EXPECT_EQ(s.errors(), "");
   EXPECT_EQ(s.model().name, "deleva_male");
   EXPECT_EQ(s.excitations().size(), 16);
-  EXPECT_EQ(s.simulation().options().base, BaseMode::fixed);
+  EXPECT_TRUE(s.simulation().options().root_held);
   EXPECT_NE(s.status().find("deleva_male.xml: deleva_male, 73.0 kg, 1.741 m"), std::string::npos)
       << s.status();
 }
@@ -239,7 +239,7 @@ TEST(Session, OpensAScenario) {
   EXPECT_TRUE(s.is_scenario());
   EXPECT_EQ(s.sim_settings().substep, 0.0005);
   EXPECT_EQ(s.simulation().substep(), 0.0005);
-  EXPECT_FALSE(s.sim_settings().hold_sacrum);  // the scenario does not hold the root
+  EXPECT_FALSE(s.sim_settings().root_held);  // the scenario does not hold the root
   EXPECT_EQ(s.sim_settings().solver, SolverKind::velocity_integration);
   const Model& m = s.model();
   EXPECT_EQ(s.excitations().value(m.muscle_index("SOL_L")), 0.3);
@@ -326,10 +326,10 @@ TEST(Session, PosturePdKeepsTheFreeBodyStanding) {
   double com_y0 = 0;
   for (const bool pd : {false, true}) {
     Session s;
-    s.sim_settings().hold_sacrum = false;
+    s.sim_settings().root_held = false;
     s.sim_settings().posture_pd = pd;
     ASSERT_TRUE(s.open(kModel)) << s.errors();
-    EXPECT_EQ(s.simulation().options().base, BaseMode::floating);
+    EXPECT_FALSE(s.simulation().options().root_held);
     com_y0 = s.simulation().state().com_W.y();
     for (int i = 0; i < 1000 && s.step_once(); ++i) {
     }

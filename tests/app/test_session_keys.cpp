@@ -45,7 +45,8 @@ std::vector<Kind> kinds() {
        }},
       {"platform", "platform.amplitude", "0.004",
        [](const setup::RunSetup& r) {
-         EXPECT_NEAR(r.options.platform.at(0.125).z, 0.004 * std::sin(2 * M_PI * 2 * 0.125), 1e-15);
+         EXPECT_NEAR(r.options.platform_motion.at(0.125).z, 0.004 * std::sin(2 * M_PI * 2 * 0.125),
+                     1e-15);
        }},
   };
 }

@@ -59,7 +59,7 @@ TEST(PdStanding, StandsThirtySecondsOnAStillPlatform) {
 TEST(PdStanding, SacrumFollowsAVerySlowPlatform) {
   const Model& m = test::deleva();
   SimulationOptions so;
-  so.platform = PlatformMotion::sine(0.02, 0.2);  // 20 mm at 0.2 Hz
+  so.platform_motion = PlatformMotion::sine(0.02, 0.2);  // 20 mm at 0.2 Hz
   PdCase c(m, so, pd_default_params());
   measures::MeasureOptions mo;
   mo.frequencies = {0.2};

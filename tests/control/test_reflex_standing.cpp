@@ -148,7 +148,7 @@ TEST(ReflexStanding, StandsOnAMovingPlatform) {
   // 10 mm at 1 Hz, starting at its turning point (phase 90 deg): no velocity jump at t = 0.
   const Model& m = test::deleva();
   SimulationOptions so;
-  so.platform = PlatformMotion::sine(0.01, 1.0, 90.0);
+  so.platform_motion = PlatformMotion::sine(0.01, 1.0, 90.0);
   ReflexCase c(m, so, reflex_default_params());
   measures::MeasureOptions mo;
   mo.frequencies = {1.0};
@@ -170,7 +170,7 @@ TEST(ReflexStanding, HabHadModelStandsOnAMovingPlatform) {
   // HAD) it fell at 5.5 s here; HabHadOldFrontalLawFalls keeps that contrast.
   const Model m = test::load_or_throw("models/deleva_male_hab_had.xml");
   SimulationOptions so;
-  so.platform = PlatformMotion::sine(0.01, 1.0, 90.0);
+  so.platform_motion = PlatformMotion::sine(0.01, 1.0, 90.0);
   ReflexCase c(m, so, reflex_default_params(true));
   measures::MeasureOptions mo;
   mo.frequencies = {1.0};
@@ -195,7 +195,7 @@ TEST(ReflexStanding, HabHadOldFrontalLawFalls) {
   // HAB/HAD law): it falls (the knees buckle).
   const Model m = test::load_or_throw("models/deleva_male_hab_had.xml");
   SimulationOptions so;
-  so.platform = PlatformMotion::sine(0.01, 1.0, 90.0);
+  so.platform_motion = PlatformMotion::sine(0.01, 1.0, 90.0);
   ReflexParams p = reflex_default_params(true);
   p.frontal_kd = 0;
   p.frontal_had_share = 1;

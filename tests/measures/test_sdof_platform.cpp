@@ -74,7 +74,7 @@ void check_frequency(double f) {
   // 0.0047 rad at 0.25 ms; the displacement fits have no such lag).
   o.substep = 2.5e-4;
   o.build_platform = false;
-  o.platform = PlatformMotion::sine(0.01, f);
+  o.platform_motion = PlatformMotion::sine(0.01, f);
   Simulation sim(model, o);
   SpringDamper spring;
   sim.add_actuator(&spring);

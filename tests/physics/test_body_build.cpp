@@ -32,7 +32,7 @@ Model chain() {
 TEST(BodyBuild, LinksAndDegreesOfFreedom) {
   const Model m = chain();
   PhysicsOptions o;
-  o.platform = false;
+  o.build_platform = false;
   PhysicsWorld w(m, o);
   // ball 1 link, double hinge 2 (one massless), hinge 1, the locked zero-mass tip merged.
   EXPECT_EQ(w.bullet_link_count(), 4);
@@ -43,7 +43,7 @@ TEST(BodyBuild, LinksAndDegreesOfFreedom) {
 TEST(BodyBuild, PoseAndAnglesReadBackEqualForwardKinematics) {
   const Model m = chain();
   PhysicsOptions o;
-  o.platform = false;
+  o.build_platform = false;
   PhysicsWorld w(m, o);
   JointAngles q = zero_angles(m);
   q[0] = {0.3, -0.2, 0.5};
@@ -68,7 +68,7 @@ TEST(BodyBuild, RejectsANonOrthogonalBall) {
   Model m = chain();
   m.joints[0].coords[1].axis = Eigen::Vector3d(1, 1, 0).normalized();
   PhysicsOptions o;
-  o.platform = false;
+  o.build_platform = false;
   try {
     PhysicsWorld w(m, o);
     FAIL() << "no exception";

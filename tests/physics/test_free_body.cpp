@@ -34,7 +34,7 @@ double momentum_drift(double h) {
   Model m = test::free_capsule();
   m.simulation.gravity = 0;
   PhysicsOptions o;
-  o.platform = false;
+  o.build_platform = false;
   o.gravity = 0;
   PhysicsWorld w(m, o);
   const Eigen::Vector3d omega(1, 2, 0.5);
@@ -80,7 +80,7 @@ TEST(FixedBase, ANonRootSegmentCanBeHeld) {
   // pushed off by a knee torque and falls about the held shank.
   const Model m = test::knee();
   SimulationOptions o;
-  o.base = BaseMode::fixed;
+  o.root_held = true;
   o.held_segment = 1;
   o.build_platform = false;
   o.initial_angles = zero_angles(m);

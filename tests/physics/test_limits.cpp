@@ -30,7 +30,7 @@ TEST(Limits, KneePushedPastItsLimitStaysWithinTwoDegrees) {
   const Model m = test::knee();
   for (double sign : {1.0, -1.0}) {
     SimulationOptions o;
-    o.base = BaseMode::fixed;
+    o.root_held = true;
     o.build_platform = false;
     o.initial_angles = zero_angles(m);
     o.initial_angles[0][0] = 45 * kDeg;
@@ -67,7 +67,7 @@ TEST(Limits, BallJointCoordinatesStayWithinTheirAsymmetricLimits) {
   const std::vector<std::vector<double>> pushes = {{60, 40, 10}, {-60, -40, -10}};
   for (const auto& tau : pushes) {
     SimulationOptions o;
-    o.base = BaseMode::fixed;
+    o.root_held = true;
     o.build_platform = false;
     Simulation sim(m, o);
     ConstantJointTorque push(0, tau);

@@ -26,8 +26,8 @@ Model ball_rod() {
 TEST(Passive, MobilityIsTheInverseCoordinateInertia) {
   const Model m = ball_rod();
   PhysicsOptions o;
-  o.base = BaseMode::fixed;
-  o.platform = false;
+  o.root_held = true;
+  o.build_platform = false;
   o.gravity = 0;
   PhysicsWorld w(m, o);
   JointAngles q = zero_angles(m);
@@ -63,7 +63,7 @@ TEST(Passive, StiffSpringOnALightLinkIsStableAndSettles) {
   m.joints[0].damping = 50;
   m.joints[0].coords[0].rest_deg = 10;
   SimulationOptions o;
-  o.base = BaseMode::fixed;
+  o.root_held = true;
   o.build_platform = false;
   Simulation sim(m, o);
   ASSERT_TRUE(sim.run_until(2.0)) << sim.stop_message();
@@ -81,7 +81,7 @@ TEST(Passive, SpringAndDamperOfAHeavyLinkAreExact) {
   m.joints[0].stiffness = 20;
   m.joints[0].damping = 0.5;
   SimulationOptions o;
-  o.base = BaseMode::fixed;
+  o.root_held = true;
   o.build_platform = false;
   o.initial_angles = zero_angles(m);
   o.initial_angles[0][0] = 0.2;

@@ -14,7 +14,7 @@ namespace {
 double measured_period(double h, double duration) {
   const Model m = test::pendulum();
   SimulationOptions o;
-  o.base = BaseMode::fixed;
+  o.root_held = true;
   o.build_platform = false;
   o.substep = h;
   o.initial_angles = zero_angles(m);

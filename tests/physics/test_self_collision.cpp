@@ -23,7 +23,7 @@ Model overlapping_legs() {
 double gap_after(bool self_collision, int* contacts) {
   const Model m = overlapping_legs();
   SimulationOptions o;
-  o.base = BaseMode::fixed;
+  o.root_held = true;
   o.build_platform = false;
   o.leg_self_collision = self_collision;
   Simulation sim(m, o);

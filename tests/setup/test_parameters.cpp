@@ -74,7 +74,7 @@ TEST(Parameters, DocumentedScenarioKeysReachTheRun) {
   EXPECT_EQ(r.total_steps, 500);
   EXPECT_EQ(r.record_every, 4);
   EXPECT_EQ(r.model->constants.integrator, ActivationIntegrator::forward_euler);
-  EXPECT_EQ(r.options.base, BaseMode::fixed);
+  EXPECT_TRUE(r.options.root_held);
   EXPECT_EQ(r.scenario.record.channels, (std::vector<std::string>{"com.*", "VAS_L.force"}));
   EXPECT_EQ(r.scenario.record.exclude, (std::vector<std::string>{"com.vx"}));
   EXPECT_EQ(r.options.guard.max_speed, 7);
@@ -83,7 +83,8 @@ TEST(Parameters, DocumentedScenarioKeysReachTheRun) {
   EXPECT_EQ(r.options.guard.max_limit_excess_deg, 3);
   // The platform motion itself, analytically: z = A sin(2 pi f t + phase).
   const double t = 0.1;
-  EXPECT_NEAR(r.options.platform.at(t).z, 0.003 * std::sin(2 * M_PI * 4.5 * t + M_PI / 6), 1e-15);
+  EXPECT_NEAR(r.options.platform_motion.at(t).z, 0.003 * std::sin(2 * M_PI * 4.5 * t + M_PI / 6),
+              1e-15);
   const int knee = r.model->joint_index("knee_l");
   EXPECT_NEAR(r.options.initial_angles[static_cast<size_t>(knee)][0], 12 * M_PI / 180, 1e-15);
   const int vas = r.model->muscle_index("VAS_L");
@@ -142,7 +143,7 @@ TEST(Parameters, ModelKeysReachTheResolvedModel) {
   EXPECT_EQ(m.platform.contact_stiffness, 2e6);
   EXPECT_EQ(m.platform.contact_damping, 4000);
   EXPECT_EQ(muscle_of(m, "VAS_L").path_kind, PathKind::joint_angle);
-  EXPECT_EQ(r.options.base, BaseMode::fixed);
+  EXPECT_TRUE(r.options.root_held);
   EXPECT_EQ(r.options.held_segment, m.segment_index("spine"));
   // The summary's resolved parameters hold the new values.
   auto value_of = [&](const std::string& key) {

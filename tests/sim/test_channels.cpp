@@ -31,7 +31,7 @@ TEST(Channels, NamesUnitsAndValuesAgree) {
     EXPECT_GE(index(n), 0) << n;
 
   SimulationOptions o;
-  o.base = BaseMode::fixed;
+  o.root_held = true;
   o.build_platform = false;
   o.initial_angles = zero_angles(m);
   o.initial_angles[0][0] = 0.5;

@@ -15,7 +15,7 @@ namespace {
 
 std::string run(const Model& m, double duration = 0.5) {
   SimulationOptions o;
-  o.platform = PlatformMotion::sines({{0.02, 1.5, 0}, {0.005, 4.0, 30}});
+  o.platform_motion = PlatformMotion::sines({{0.02, 1.5, 0}, {0.005, 4.0, 30}});
   Simulation sim(m, o);
   const StateChannels ch(m);
   std::string out;
@@ -45,7 +45,7 @@ TEST(Determinism, TwoRunsGiveByteIdenticalRows) {
 TEST(Determinism, ResetRepeatsTheRun) {
   const Model m = test::foot_block();
   SimulationOptions o;
-  o.platform = PlatformMotion::sine(0.02, 1.5, 0);
+  o.platform_motion = PlatformMotion::sine(0.02, 1.5, 0);
   Simulation sim(m, o);
   ASSERT_TRUE(sim.run_until(0.3));
   const Eigen::Vector3d p = sim.state().segments[0].pose.p_W;

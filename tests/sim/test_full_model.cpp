@@ -112,7 +112,7 @@ TEST(FullModel, GroundReactionsCarryTheBodysMomentumOnAVibratingPlatform) {
   const double h = deleva().simulation.substep;
   const Model m = stiff(deleva(), h);
   SimulationOptions o;
-  o.platform = PlatformMotion::sine(0.005, 1.5, -90);
+  o.platform_motion = PlatformMotion::sine(0.005, 1.5, -90);
   Simulation sim(m, o);
   const double M = m.total_mass();
   const Eigen::Vector3d v0 = sim.state().com_v_W;

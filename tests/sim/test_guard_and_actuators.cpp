@@ -101,7 +101,7 @@ TEST(Guard, NaNNeverReachesTheState) {
 TEST(Guard, NamesAJointPastItsLimit) {
   const Model m = test::knee();
   SimulationOptions o;
-  o.base = BaseMode::fixed;
+  o.root_held = true;
   o.build_platform = false;
   o.initial_angles = zero_angles(m);
   o.initial_angles[0][0] = 120 * M_PI / 180;  // 30 deg past hi = 90
@@ -144,7 +144,7 @@ class Replay : public Actuator {
 
 void expect_same_motion(const Model& m) {
   SimulationOptions o;
-  o.base = BaseMode::fixed;
+  o.root_held = true;
   o.build_platform = false;
   o.initial_angles = zero_angles(m);
   o.initial_angles[0][0] = 0.5;

@@ -10,14 +10,14 @@ using namespace vibwalk;
 TEST(PlatformContact, PlatformFollowsItsPrescription) {
   const Model m = test::foot_block();
   SimulationOptions o;
-  o.platform = PlatformMotion::sine(0.02, 1.5, 20);
-  o.platform.with_roll({{1.0, 0.7, 0}});
+  o.platform_motion = PlatformMotion::sine(0.02, 1.5, 20);
+  o.platform_motion.with_roll({{1.0, 0.7, 0}});
   Simulation sim(m, o);
   double worst = 0, worst_roll = 0;
   while (sim.time() < 1.0) {
     ASSERT_TRUE(sim.step()) << sim.stop_message();
-    const PlatformState want = o.platform.at(sim.time());
-    const PlatformPose got = sim.physics().platform_pose();
+    const PlatformState want = o.platform_motion.at(sim.time());
+    const PlatformState got = sim.physics().platform_pose();
     worst = std::max(worst, std::fabs(got.z - want.z));
     worst = std::max(worst, std::fabs(sim.state().platform.z - want.z));
     worst_roll = std::max(worst_roll, std::fabs(got.roll - want.roll));
@@ -48,7 +48,7 @@ TEST(PlatformContact, BlockFollowsTheMovingPlatformWithoutSlip) {
   SimulationOptions o;
   // 20 mm at 1.5 Hz, peak acceleration 0.02 (2 pi 1.5)^2 = 1.78 m/s^2; starting at rest
   // (phase -90 deg: z = -A cos wt) so the platform has no velocity jump at t = 0.
-  o.platform = PlatformMotion::sine(0.02, 1.5, -90);
+  o.platform_motion = PlatformMotion::sine(0.02, 1.5, -90);
   Simulation sim(m, o);
   double slip = 0, force_err = 0;
   int n = 0;

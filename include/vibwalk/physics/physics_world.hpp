@@ -14,14 +14,11 @@
 
 namespace vibwalk {
 
-enum class BaseMode {
-  floating,  ///< free 6-DOF root (the body stands on the platform)
-  fixed,     ///< one segment held fixed in space (the thesis leg tests hold the sacrum)
-};
-
 struct PhysicsOptions {
-  BaseMode base = BaseMode::floating;
-  /// With BaseMode::fixed: the segment held in space. The root (0, the default) becomes
+  /// false: a free 6-DOF root (the body stands on the platform); true: one segment held
+  /// fixed in space (the thesis leg tests hold the sacrum; scenario key root=held).
+  bool root_held = false;
+  /// With root_held: the segment held in space. The root (0, the default) becomes
   /// Bullet's fixed base (exact); any other segment is held by a btMultiBodyFixedConstraint
   /// to the world at its pose in set_pose (a solver constraint: it yields by the solver's
   /// error, measured in docs/physics.md).
@@ -30,7 +27,7 @@ struct PhysicsOptions {
   /// collide with each other. Default from Model::simulation.leg_self_collision.
   bool leg_self_collision = false;
   double gravity = 9.81;       ///< [m/s^2] magnitude along -Y
-  bool platform = true;        ///< build the platform box
+  bool build_platform = true;  ///< build the platform box
   int solver_iterations = 50;  ///< Bullet's sequential impulse iterations (at most)
   /// Bullet's early exit: the solver stops once the sum of the squared impulse changes of
   /// one iteration is at or below it [N^2 s^2]; 0 (Bullet's default): every iteration runs.
@@ -46,13 +43,6 @@ struct PhysicsOptions {
   /// GRF (mean error < 1e-4) at 0.24 mm penetration (docs/physics.md).
   double contact_stiffness = 1e6;
   double contact_damping = 5e3;
-};
-
-/// Pose of the platform box: top surface centre at (0, z, ...) rotated by roll about +X
-/// through the top surface centre line.
-struct PlatformPose {
-  double z = 0;     ///< [m] mediolateral displacement
-  double roll = 0;  ///< [rad] about +X
 };
 
 class PhysicsWorld {
@@ -72,13 +62,15 @@ class PhysicsWorld {
   /// Sets the root segment's COM velocity and angular velocity (world frame), e.g. for a
   /// thrown body in tests. Joint rates are left as they are.
   void set_root_velocity(const Eigen::Vector3d& v_W, const Eigen::Vector3d& w_W);
-  /// Sets the platform's pose for the end of the next step (the kinematic body's velocity
-  /// is Bullet's (new pose - old pose) / h).
-  void set_platform(const PlatformPose& pose);
+  /// Sets the platform's pose (`z` and `roll` of the state: the top surface's centre line
+  /// at z, rolled about +X through it; the rates are not used) for the end of the next step
+  /// (the kinematic body's velocity is Bullet's (new pose - old pose) / h).
+  void set_platform(const PlatformState& pose);
   /// Moves the platform without giving it velocity (at reset).
-  void teleport_platform(const PlatformPose& pose);
-  /// The platform box's pose as Bullet holds it (for checks against the prescription).
-  PlatformPose platform_pose() const;
+  void teleport_platform(const PlatformState& pose);
+  /// The platform box's pose as Bullet holds it (for checks against the prescription):
+  /// `z` and `roll`; the rates are 0.
+  PlatformState platform_pose() const;
   /// Adds forces and torques for the next step only (Bullet clears them in each step).
   void apply(const BodyCommands& commands, const BodyState& state);
   /// One stepSimulation(h, 0) call.

@@ -20,11 +20,11 @@
 namespace vibwalk {
 
 struct SimulationOptions {
-  double substep = 0;  ///< [s]; <= 0: Model::simulation.substep
-  BaseMode base = BaseMode::floating;
-  int held_segment = 0;  ///< with BaseMode::fixed: the segment held in space (0: the root)
+  double substep = 0;      ///< [s]; <= 0: Model::simulation.substep
+  bool root_held = false;  ///< PhysicsOptions::root_held
+  int held_segment = 0;    ///< with root_held: the segment held in space (0: the root)
   std::optional<bool> leg_self_collision;  ///< unset: Model::simulation.leg_self_collision
-  PlatformMotion platform;                 ///< default: still
+  PlatformMotion platform_motion;          ///< default: still
   bool build_platform = true;              ///< false: no platform box (hanging tests)
   JointAngles initial_angles;              ///< [rad]; empty: all zero
   GuardBounds guard;
@@ -60,7 +60,7 @@ class Simulation {
   /// change applies from the current time, without a restart (the window's panel). A
   /// motion whose displacement differs from the current one moves the platform in one
   /// substep.
-  void set_platform_motion(PlatformMotion motion) { options_.platform = std::move(motion); }
+  void set_platform_motion(PlatformMotion motion) { options_.platform_motion = std::move(motion); }
 
   double time() const { return state_.time; }
   double substep() const { return h_; }
