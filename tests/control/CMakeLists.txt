@@ -5,4 +5,5 @@ vibwalk_add_test(control_tests
   test_reflex_standing.cpp
   test_hab_had_geometry.cpp
 )
-target_link_libraries(control_tests PRIVATE vibwalk_control vibwalk_measures vibwalk_sim vibwalk_model)
+target_link_libraries(control_tests PRIVATE vibwalk_setup vibwalk_control vibwalk_measures vibwalk_sim
+                                            vibwalk_model)

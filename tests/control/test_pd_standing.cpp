@@ -13,33 +13,22 @@
 namespace vibwalk {
 namespace {
 
-struct PdCase {
-  Simulation sim;
-  MuscleSet muscles;
-  PdPostureController pd;
-  PdCase(const Model& m, SimulationOptions so, PdPostureParams p)
-      : sim(m, std::move(so)),
-        muscles(m,
-                [] {
-                  MuscleSetOptions o;
-                  o.initial_activation = 0.05;  // the tone: nothing jumps at t = 0
-                  return o;
-                }()),
-        pd(m, std::move(p), &muscles, simulation_mobility(sim)) {
-    sim.add_actuator(&pd);
-    sim.add_actuator(&muscles);
-  }
-};
+/// The default model standing under pd_default_params() (through setup::compile).
+std::shared_ptr<const setup::RunSetup> pd_case(double duration,
+                                               const std::vector<std::string>& more = {}) {
+  return test::compile_or_throw("models/deleva_male.xml",
+                                test::joined(test::standing_sets("pd_posture", duration), more));
+}
 
 TEST(PdStanding, StandsThirtySecondsOnAStillPlatform) {
-  const Model& m = test::deleva();
-  PdCase c(m, {}, pd_default_params());
+  setup::Run run(pd_case(30.0));
+  const Model& m = run.simulation().model();
   measures::StandingMeasures meas(m);
-  const test::StandResult r = test::run_standing(c.sim, &c.muscles, meas, 30.0);
+  const test::StandResult r = test::run_standing(run, meas, 30.0);
   std::printf(
       "PD, still platform: %.2f s simulated in %.2f s wall; COM height %.4f -> %.4f m, "
       "COM z excursion %.3g mm, min MoS %.1f mm, feet points >= %d/%d\n",
-      r.end_time, r.wall_s, r.summary.com_height, c.sim.state().com_W.y(),
+      r.end_time, r.wall_s, r.summary.com_height, run.simulation().state().com_W.y(),
       1e3 * r.summary.com_excursion, 1e3 * r.summary.margin_of_stability.min, r.min_points[0],
       r.min_points[1]);
   ASSERT_TRUE(r.stop_message.empty()) << r.stop_message;
@@ -47,7 +36,7 @@ TEST(PdStanding, StandsThirtySecondsOnAStillPlatform) {
   EXPECT_NEAR(r.end_time, 30.0, 1e-9);
   EXPECT_GE(r.min_points[0], 1);
   EXPECT_GE(r.min_points[1], 1);
-  EXPECT_NEAR(c.sim.state().com_W.y(), r.summary.com_height, 0.01);
+  EXPECT_NEAR(run.simulation().state().com_W.y(), r.summary.com_height, 0.01);
   // Both feet carry the body: the mean vertical GRFs sum to the weight.
   const double weight = m.total_mass() * m.simulation.gravity;
   EXPECT_NEAR(r.summary.feet[0].grf_y.mean + r.summary.feet[1].grf_y.mean, weight, 0.02 * weight);
@@ -57,15 +46,13 @@ TEST(PdStanding, StandsThirtySecondsOnAStillPlatform) {
 }
 
 TEST(PdStanding, SacrumFollowsAVerySlowPlatform) {
-  const Model& m = test::deleva();
-  SimulationOptions so;
-  so.platform_motion = PlatformMotion::sine(0.02, 0.2);  // 20 mm at 0.2 Hz
-  PdCase c(m, so, pd_default_params());
+  setup::Run run(pd_case(12.0, test::platform_sets(0.02, 0.2, 0)));  // 20 mm at 0.2 Hz
+  const Model& m = run.simulation().model();
   measures::MeasureOptions mo;
   mo.frequencies = {0.2};
   mo.start_time = 2.0;  // two periods (10 s) after the start transient
   measures::StandingMeasures meas(m, mo);
-  const test::StandResult r = test::run_standing(c.sim, &c.muscles, meas, 12.0);
+  const test::StandResult r = test::run_standing(run, meas, 12.0);
   ASSERT_TRUE(r.stop_message.empty()) << r.stop_message;
   ASSERT_FALSE(r.summary.fell) << r.summary.fall_reason;
   for (const auto& g : r.summary.segments) {
