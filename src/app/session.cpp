@@ -47,10 +47,6 @@ void drop(std::vector<Override>& list, const std::string& prefix) {
              list.end());
 }
 
-std::string number(double v) {
-  return format_double(v);  // the shortest text that reads back as the same double
-}
-
 }  // namespace
 
 Session::Session() = default;
@@ -101,14 +97,14 @@ std::vector<Override> Session::platform_overrides(const PlatformSettings& p) con
     put(ov, "platform.file", p.csv_path);
   } else {
     put(ov, "platform.motion", "sine");
-    put(ov, "platform.amplitude", number(p.amplitude_mm * 1e-3));
-    put(ov, "platform.frequency", number(p.frequency_hz));
-    put(ov, "platform.phase", number(p.phase_deg));
+    put(ov, "platform.amplitude", format_double(p.amplitude_mm * 1e-3));
+    put(ov, "platform.frequency", format_double(p.frequency_hz));
+    put(ov, "platform.phase", format_double(p.phase_deg));
   }
   if (p.roll_amplitude_deg != 0) {
-    put(ov, "platform.roll.amplitude", number(p.roll_amplitude_deg));
-    put(ov, "platform.roll.frequency", number(p.frequency_hz));
-    put(ov, "platform.roll.phase", number(p.roll_phase_deg));
+    put(ov, "platform.roll.amplitude", format_double(p.roll_amplitude_deg));
+    put(ov, "platform.roll.frequency", format_double(p.frequency_hz));
+    put(ov, "platform.roll.phase", format_double(p.roll_phase_deg));
   }
   return ov;
 }
@@ -299,7 +295,8 @@ void Session::apply_sim_settings() {
   applied_settings_.target_rtf = settings_.target_rtf;
   if (settings_ == applied_settings_) return;
   std::vector<Override> ov = overrides_;
-  if (settings_.substep != applied_settings_.substep) put(ov, "substep", number(settings_.substep));
+  if (settings_.substep != applied_settings_.substep)
+    put(ov, "substep", format_double(settings_.substep));
   if (settings_.root_held != applied_settings_.root_held)
     put(ov, "root", settings_.root_held ? "held" : "free");
   if (settings_.posture_pd != applied_settings_.posture_pd) {
@@ -307,7 +304,7 @@ void Session::apply_sim_settings() {
     put(ov, "controller", settings_.posture_pd ? own : "none");
   }
   if (settings_.record_rate != applied_settings_.record_rate)
-    put(ov, "record.rate", number(settings_.record_rate));
+    put(ov, "record.rate", format_double(settings_.record_rate));
   const SimSettings wanted = settings_;
   if (!recompile(ov)) {
     settings_ = applied_settings_;
@@ -329,8 +326,8 @@ void Session::set_muscle_solver(int i, SolverKind s) {
 bool Session::rescale(double height, double mass) {
   if (!has_model()) return false;
   std::vector<Override> ov = overrides_;
-  put(ov, "subject.height", number(height));
-  put(ov, "subject.mass", number(mass));
+  put(ov, "subject.height", format_double(height));
+  put(ov, "subject.mass", format_double(mass));
   if (!recompile(ov)) return false;
   status_ = path_ + ": " + model().name + ", " + fmt(model().total_mass(), "%.1f") + " kg, " +
             fmt(model().subject.height, "%.3f") + " m (rescaled)";
@@ -342,7 +339,7 @@ void Session::sync_excitations() {
   for (size_t i = 0; i < v.size() && i < applied_excitations_.size(); ++i) {
     if (v[i] == applied_excitations_[i]) continue;
     run_->excitations().set_schedule(int(i), ExcitationSchedule::constant_value(v[i]));
-    put(overrides_, "excitation." + model().muscles[i].name, number(v[i]));
+    put(overrides_, "excitation." + model().muscles[i].name, format_double(v[i]));
     applied_excitations_[i] = v[i];
   }
 }

@@ -14,7 +14,6 @@ namespace vibwalk::setup::keys {
 using Getter = std::function<std::string()>;
 using Setter = std::function<std::string(const std::string&)>;
 
-std::string num(double v);
 /// Parses a finite number: "" and `out` set, else "not a number: 'x'" or "must be a finite
 /// number, got 'inf'".
 std::string parse(const std::string& text, double& out);

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "parameter_builder.hpp"
+#include "xml_reader.hpp"
 
 namespace vibwalk::setup::keys {
 
@@ -74,7 +75,7 @@ void add_controller_keys(Adder& add, Model& m, Scenario& s) {
           "controller." + level + "." + name + (is_kp ? ".kp" : ".kd"), pattern,
           [=] {
             const PdGains g = acting(kind, joint, coord);
-            return num(is_kp ? g.kp : g.kd);
+            return xml::format_number(is_kp ? g.kp : g.kd);
           },
           [=, &map](const std::string& t) -> std::string {
             double v = 0;
@@ -97,7 +98,7 @@ void add_controller_keys(Adder& add, Model& m, Scenario& s) {
         [&c, key, f, type, defaults] {
           const auto it = c.reflex.values.find(key);
           const double v = it != c.reflex.values.end() ? it->second : *f.get(*defaults, type);
-          return std::isnan(v) ? std::string("start") : num(v);
+          return std::isnan(v) ? std::string("start") : xml::format_number(v);
         },
         [&c, key](const std::string& t) { return set_reflex_value(c.reflex, key, t); });
   };

@@ -29,7 +29,10 @@ void add_muscle_keys(Adder& add, Muscle& u) {
       number_into(u.v_max, "muscle.<MUSCLE>.v_max"));
   add(
       p + "l_slack", "muscle.<MUSCLE>.l_slack",
-      [&u] { return u.l_slack_from_geometry ? std::string("geometry") : num(u.l_slack_ref); },
+      [&u] {
+        return u.l_slack_from_geometry ? std::string("geometry")
+                                       : xml::format_number(u.l_slack_ref);
+      },
       [&u](const std::string& t) -> std::string {
         if (t == "geometry") {
           u.l_slack_from_geometry = true;

@@ -43,7 +43,10 @@ Setter roll_into(Scenario& s, double Sine::*field, const std::string& pattern) {
 }
 
 Getter roll_of(Scenario& s, double Sine::*field) {
-  return [&s, field] { return s.platform.roll.empty() ? num(0) : num(s.platform.roll[0].*field); };
+  return [&s, field] {
+    return s.platform.roll.empty() ? xml::format_number(0)
+                                   : xml::format_number(s.platform.roll[0].*field);
+  };
 }
 
 std::string words(const std::vector<std::string>& v) {
@@ -57,7 +60,8 @@ std::string words(const std::vector<std::string>& v) {
 void add_run_keys(Adder& add, Model& m, Scenario& s) {
   add("duration", "duration", number_of(s.duration), number_into(s.duration, "duration"));
   add(
-      "substep", "substep", [&s, &m] { return num(s.substep.value_or(m.simulation.substep)); },
+      "substep", "substep",
+      [&s, &m] { return xml::format_number(s.substep.value_or(m.simulation.substep)); },
       [&s](const std::string& t) {
         double v = 0;
         const std::string p = number_into(v, "substep")(t);
@@ -135,7 +139,7 @@ void add_run_keys(Adder& add, Model& m, Scenario& s) {
       "snapshots.times", "snapshots.times",
       [&s] {
         std::string out;
-        for (double t : s.snapshots) out += (out.empty() ? "" : " ") + num(t);
+        for (double t : s.snapshots) out += (out.empty() ? "" : " ") + xml::format_number(t);
         return out;
       },
       [&s](const std::string& t) -> std::string {
@@ -194,7 +198,7 @@ void add_run_keys(Adder& add, Model& m, Scenario& s) {
   const SimulationOptions defaults;
   auto whole_key = [&add](const std::string& key, std::optional<int>& ref, int fallback) {
     add(
-        key, key, [&ref, fallback] { return num(ref.value_or(fallback)); },
+        key, key, [&ref, fallback] { return xml::format_number(ref.value_or(fallback)); },
         [&ref, key](const std::string& t) -> std::string {
           double v = 0;
           if (std::string p = parse(t, v); !p.empty()) return p;
@@ -208,7 +212,8 @@ void add_run_keys(Adder& add, Model& m, Scenario& s) {
   add(
       "simulation.solver_residual_threshold", "simulation.solver_residual_threshold",
       [&s, defaults] {
-        return num(s.solver_residual_threshold.value_or(defaults.solver_residual_threshold));
+        return xml::format_number(
+            s.solver_residual_threshold.value_or(defaults.solver_residual_threshold));
       },
       [&s](const std::string& t) -> std::string {
         double v = 0;
@@ -230,7 +235,9 @@ void add_run_keys(Adder& add, Model& m, Scenario& s) {
       number_into(fall.contact_tolerance, "fall.contact_tolerance"));
   add(
       "fall.com_outside", "fall.com_outside",
-      [&fall] { return fall.com_outside < 0 ? std::string("off") : num(fall.com_outside); },
+      [&fall] {
+        return fall.com_outside < 0 ? std::string("off") : xml::format_number(fall.com_outside);
+      },
       [&fall](const std::string& t) -> std::string {
         if (t == "off") {
           fall.com_outside = -1;
@@ -250,7 +257,7 @@ void add_run_keys(Adder& add, Model& m, Scenario& s) {
           "initial." + coord, "initial.<JOINT>.<COORD>",
           [&s, coord] {
             for (const auto& kv : s.initial_deg)
-              if (kv.first == coord) return num(kv.second);
+              if (kv.first == coord) return xml::format_number(kv.second);
             return std::string("0");
           },
           [&s, coord](const std::string& t) -> std::string {
@@ -270,7 +277,9 @@ void add_run_keys(Adder& add, Model& m, Scenario& s) {
     ExcitationSchedule& sc = s.muscle_schedules[i];
     add(
         "excitation." + m.muscles[i].name, "excitation.<MUSCLE>",
-        [&sc] { return sc.kind == ScheduleKind::constant ? num(sc.value) : sc.describe(); },
+        [&sc] {
+          return sc.kind == ScheduleKind::constant ? xml::format_number(sc.value) : sc.describe();
+        },
         [&sc](const std::string& t) -> std::string {
           double v = 0;
           if (std::string p = number_into(v, "excitation.<MUSCLE>")(t); !p.empty()) return p;

@@ -10,10 +10,6 @@ namespace vibwalk::setup {
 
 namespace keys {
 
-std::string num(double v) {
-  return xml::format_number(v);
-}
-
 std::string parse(const std::string& text, double& out) {
   bool non_finite = false;
   const auto v = xml::parse_number(text, &non_finite);
@@ -67,7 +63,7 @@ Getter bool_of(const bool& ref) {
 }
 
 Getter number_of(const double& ref) {
-  return [&ref] { return num(ref); };
+  return [&ref] { return xml::format_number(ref); };
 }
 
 std::string word_problem(const std::string& pattern, const std::string& text) {

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 
+#include "vibwalk/model/number_format.hpp"
 #include "vibwalk/sim/muscle_set.hpp"
 
 namespace vibwalk {
@@ -28,12 +28,6 @@ int side_of(const std::string& name) {
 
 double pos(double x) {
   return x > 0 ? x : 0.0;
-}
-
-std::string num(double x) {
-  std::ostringstream o;
-  o << x;
-  return o.str();
 }
 
 }  // namespace
@@ -115,17 +109,18 @@ ReflexLaw::ReflexLaw(const Model& model, ReflexParams params) : params_(std::mov
     if (!(r.delay >= 0)) throw std::invalid_argument("reflex: negative delay for " + type);
     if (!(r.velocity_gain >= 0) || !std::isfinite(r.velocity_gain))
       throw std::invalid_argument("reflex: velocity_gain of " + type +
-                                  " must be finite and >= 0 (got " + num(r.velocity_gain) + ")");
+                                  " must be finite and >= 0 (got " +
+                                  format_double(r.velocity_gain) + ")");
   }
   if (!(params_.hip_delay >= 0)) throw std::invalid_argument("reflex: negative hip_delay");
   if (!(params_.balance_delay >= 0)) throw std::invalid_argument("reflex: negative balance_delay");
   if (!(params_.frontal_delay >= 0)) throw std::invalid_argument("reflex: negative frontal_delay");
   if (!(params_.frontal_had_share >= 0 && params_.frontal_had_share <= 1))
     throw std::invalid_argument("reflex: frontal_had_share must be in [0, 1] (got " +
-                                num(params_.frontal_had_share) + ")");
+                                format_double(params_.frontal_had_share) + ")");
   if (!(params_.balance_inhibition >= 0 && params_.balance_inhibition <= 1))
     throw std::invalid_argument("reflex: balance_inhibition must be in [0, 1] (got " +
-                                num(params_.balance_inhibition) + ")");
+                                format_double(params_.balance_inhibition) + ")");
   for (size_t i = 0; i < n; ++i) {
     auto it = params_.muscles.find(type_[i]);
     if (it != params_.muscles.end()) reflex_[i] = &it->second;
