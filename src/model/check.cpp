@@ -10,9 +10,8 @@ namespace vibwalk {
 
 namespace {
 
-std::string num(double v) {
-  return xml::format_number(v);
-}
+using xml::format_number;
+
 // Not > 0, and readable (NaN marks a value already reported as missing or unreadable).
 bool bad_positive(double v) {
   return !std::isnan(v) && !(v > 0);
@@ -34,9 +33,15 @@ class Checker {
 
  private:
   void err(int line, const std::string& msg) { d_.error(path_, line, msg); }
+  /// A value that has a --set key, in the key table's words (src/setup/key_specs.cpp):
+  /// "key 'constants.a_min': must be in [0, 1), got 1".
+  void key_err(int line, const std::string& key, const std::string& rule, double v) {
+    err(line, "key '" + key + "': must be " + rule + ", got " + format_number(v));
+  }
   void fraction(int line, const std::string& owner, const std::string& name, double v) {
     if (std::isnan(v)) return;  // unreadable: already reported
-    if (!(v >= 0 && v <= 1)) err(line, owner + ": " + name + " must be in [0, 1], got " + num(v));
+    if (!(v >= 0 && v <= 1))
+      err(line, owner + ": " + name + " must be in [0, 1], got " + format_number(v));
   }
   int find_segment(int line, const std::string& owner, const std::string& name) {
     const int i = m_.segment_index(name);
@@ -50,15 +55,17 @@ class Checker {
   void subject() {
     const auto& s = m_.subject;
     const int line = s.line;
-    if (bad_positive(s.height)) err(line, "subject height must be > 0, got " + num(s.height));
-    if (bad_positive(s.mass)) err(line, "subject mass must be > 0, got " + num(s.mass));
+    if (bad_positive(s.height)) key_err(line, "subject.height", "> 0", s.height);
+    if (bad_positive(s.mass)) key_err(line, "subject.mass", "> 0", s.mass);
     // The references default to the subject's own values: report them only when written.
     if (s.reference_height != s.height && bad_positive(s.reference_height))
-      err(line, "subject reference_height must be > 0, got " + num(s.reference_height));
+      key_err(line, "subject.reference_height", "> 0", s.reference_height);
     if (s.reference_mass != s.mass && bad_positive(s.reference_mass))
-      err(line, "subject reference_mass must be > 0, got " + num(s.reference_mass));
-    if (!(s.scale_length > 0)) err(line, "scale length must be > 0, got " + num(s.scale_length));
-    if (!(s.scale_mass > 0)) err(line, "scale mass must be > 0, got " + num(s.scale_mass));
+      key_err(line, "subject.reference_mass", "> 0", s.reference_mass);
+    if (!(s.scale_length > 0))
+      err(line, "scale length must be > 0, got " + format_number(s.scale_length));
+    if (!(s.scale_mass > 0))
+      err(line, "scale mass must be > 0, got " + format_number(s.scale_mass));
   }
 
   void segments() {
@@ -69,9 +76,9 @@ class Checker {
       if (s.name.empty()) continue;  // reported as a missing attribute
       if (!seen.insert(s.name).second) err(s.line, "segment '" + s.name + "' is defined twice");
       if (s.shape == ShapeKind::capsule && bad_positive(s.length_ref))
-        err(s.line, owner + ": length must be > 0, got " + num(s.length_ref));
+        err(s.line, owner + ": length must be > 0, got " + format_number(s.length_ref));
       if (!(s.radius_ref > 0))
-        err(s.line, owner + ": radius must be > 0, got " + num(s.radius_ref));
+        err(s.line, owner + ": radius must be > 0, got " + format_number(s.radius_ref));
       fraction(s.line, owner, "mass_fraction", s.mass_fraction);
       fraction(s.line, owner, "com", s.com_fraction);
       for (int k = 0; k < 3; ++k)
@@ -87,8 +94,9 @@ class Checker {
       sum += s.mass_fraction;
     }
     if (!m_.segments.empty() && std::fabs(sum - 1.0) > 0.01)
-      d_.warning(path_, m_.segments.front().line,
-                 "segment mass fractions sum to " + num(sum) + ", not 1 (more than 1% off)");
+      d_.warning(
+          path_, m_.segments.front().line,
+          "segment mass fractions sum to " + format_number(sum) + ", not 1 (more than 1% off)");
   }
 
   // Links joint ends, checks that the joints form one tree, and moves its root first.
@@ -176,11 +184,12 @@ class Checker {
       const std::string owner = "joint '" + j.name + "'";
       for (const auto& c : j.coords)
         if (c.lo_deg > c.hi_deg)
-          err(j.line, owner + ": limit '" + c.name + "' has lo " + num(c.lo_deg) + " > hi " +
-                          num(c.hi_deg));
+          err(j.line, owner + ": limit '" + c.name + "' has lo " + format_number(c.lo_deg) +
+                          " > hi " + format_number(c.hi_deg));
       if (!(j.stiffness >= 0))
-        err(j.line, owner + ": stiffness must be >= 0, got " + num(j.stiffness));
-      if (!(j.damping >= 0)) err(j.line, owner + ": damping must be >= 0, got " + num(j.damping));
+        err(j.line, owner + ": stiffness must be >= 0, got " + format_number(j.stiffness));
+      if (!(j.damping >= 0))
+        err(j.line, owner + ": damping must be >= 0, got " + format_number(j.damping));
     }
   }
 
@@ -191,12 +200,14 @@ class Checker {
       if (!mu.name.empty() && !seen.insert(mu.name).second)
         err(mu.line, "muscle '" + mu.name + "' is defined twice");
       if (bad_positive(mu.f_max_ref))
-        err(mu.line, owner + ": f_max must be > 0, got " + num(mu.f_max_ref));
+        err(mu.line, owner + ": f_max must be > 0, got " + format_number(mu.f_max_ref));
       if (bad_positive(mu.l_opt_ref))
-        err(mu.line, owner + ": l_opt must be > 0, got " + num(mu.l_opt_ref));
-      if (bad_positive(mu.v_max)) err(mu.line, owner + ": v_max must be > 0, got " + num(mu.v_max));
+        err(mu.line, owner + ": l_opt must be > 0, got " + format_number(mu.l_opt_ref));
+      if (bad_positive(mu.v_max))
+        err(mu.line, owner + ": v_max must be > 0, got " + format_number(mu.v_max));
       if (!mu.l_slack_from_geometry && bad_positive(mu.l_slack_ref))
-        err(mu.line, owner + ": l_slack must be > 0 (or \"geometry\"), got " + num(mu.l_slack_ref));
+        err(mu.line, owner + ": l_slack must be > 0 (or \"geometry\"), got " +
+                         format_number(mu.l_slack_ref));
       for (auto& p : mu.points)
         if (!p.segment.empty()) p.segment_index = find_segment(p.line, owner, p.segment);
       for (const auto& [key, value] : mu.reference_deg) {
@@ -220,12 +231,13 @@ class Checker {
           if (coords[k].name == c.coordinate) c.coord_index = static_cast<int>(k);
         if (c.coord_index < 0)
           err(c.line, owner + ": joint '" + c.joint + "' has no coordinate '" + c.coordinate + "'");
-        if (bad_positive(c.r_ref)) err(c.line, owner + ": r must be > 0, got " + num(c.r_ref));
-        if (!(c.rho > 0)) err(c.line, owner + ": rho must be > 0, got " + num(c.rho));
+        if (bad_positive(c.r_ref))
+          err(c.line, owner + ": r must be > 0, got " + format_number(c.r_ref));
+        if (!(c.rho > 0)) err(c.line, owner + ": rho must be > 0, got " + format_number(c.rho));
         if (c.sign != 1 && c.sign != -1)
-          err(c.line, owner + ": sign must be 1 or -1, got " + num(c.sign));
+          err(c.line, owner + ": sign must be 1 or -1, got " + format_number(c.sign));
         if (c.direction != 1 && c.direction != -1)
-          err(c.line, owner + ": direction must be 1 or -1, got " + num(c.direction));
+          err(c.line, owner + ": direction must be 1 or -1, got " + format_number(c.direction));
       }
     }
   }
@@ -242,21 +254,22 @@ class Checker {
 
   void constants() {
     const auto& c = m_.constants;
-    const auto check = [&](bool ok, const std::string& what, double v) {
-      if (!ok) err(c.line, "muscle constant " + what + ", got " + num(v));
+    // The ranges of the key table's constants.* keys.
+    const auto check = [&](bool ok, const char* name, const char* rule, double v) {
+      if (!ok) key_err(c.line, std::string("constants.") + name, rule, v);
     };
-    check(c.w > 0, "w must be > 0", c.w);
-    check(c.c < 0, "c must be < 0", c.c);
-    check(c.N > 1, "N must be > 1", c.N);
-    check(c.K > 0, "K must be > 0", c.K);
-    check(c.eps_ref > 0, "eps_ref must be > 0", c.eps_ref);
-    check(c.tau_act > 0, "tau_act must be > 0", c.tau_act);
-    check(c.fl_exponent > 0, "fl_exponent must be > 0", c.fl_exponent);
-    check(c.a_min >= 0 && c.a_min < 1, "a_min must be in [0, 1)", c.a_min);
-    check(c.neural_delay >= 0, "neural_delay must be >= 0", c.neural_delay);
-    check(c.solver_tolerance > 0, "solver_tolerance must be > 0", c.solver_tolerance);
-    check(c.solver_max_iterations >= 1, "solver_max_iterations must be >= 1",
-          c.solver_max_iterations);
+    check(c.w > 0, "w", "> 0", c.w);
+    check(c.c < 0, "c", "< 0", c.c);
+    check(c.N > 1, "N", "> 1", c.N);
+    check(c.K > 0, "K", "> 0", c.K);
+    check(c.eps_ref > 0, "eps_ref", "> 0", c.eps_ref);
+    check(c.tau_act > 0, "tau_act", "> 0", c.tau_act);
+    check(c.fl_exponent > 0, "fl_exponent", "> 0", c.fl_exponent);
+    check(c.a_min >= 0 && c.a_min < 1, "a_min", "in [0, 1)", c.a_min);
+    check(c.neural_delay >= 0, "neural_delay", ">= 0", c.neural_delay);
+    check(c.solver_tolerance > 0, "solver_tolerance", "> 0", c.solver_tolerance);
+    check(c.solver_max_iterations >= 1 && c.solver_max_iterations <= 1000000,
+          "solver_max_iterations", "a whole number in [1, 1000000]", c.solver_max_iterations);
   }
 
   void platform_and_simulation() {
@@ -266,17 +279,17 @@ class Checker {
         err(p.line, "platform size must be > 0 in x, y and z, got " + xml::format_vec3(p.size));
         break;
       }
-    if (!(p.friction >= 0)) err(p.line, "platform friction must be >= 0, got " + num(p.friction));
+    if (!(p.friction >= 0)) key_err(p.line, "platform.friction", ">= 0", p.friction);
     if (!(p.restitution >= 0 && p.restitution <= 1))
-      err(p.line, "platform restitution must be in [0, 1], got " + num(p.restitution));
+      key_err(p.line, "platform.restitution", "in [0, 1]", p.restitution);
     if (!(p.contact_stiffness >= 0))
-      err(p.line, "platform contact_stiffness must be >= 0, got " + num(p.contact_stiffness));
+      key_err(p.line, "platform.contact_stiffness", ">= 0", p.contact_stiffness);
     if (!(p.contact_damping >= 0))
-      err(p.line, "platform contact_damping must be >= 0, got " + num(p.contact_damping));
+      key_err(p.line, "platform.contact_damping", ">= 0", p.contact_damping);
     const auto& s = m_.simulation;
     if (!(s.substep > 0 && s.substep <= 0.1))
-      err(s.line, "simulation substep must be in (0, 0.1] s, got " + num(s.substep));
-    if (!(s.gravity >= 0)) err(s.line, "simulation gravity must be >= 0, got " + num(s.gravity));
+      err(s.line, "simulation substep must be in (0, 0.1] s, got " + format_number(s.substep));
+    if (!(s.gravity >= 0)) key_err(s.line, "simulation.gravity", ">= 0", s.gravity);
   }
 
   Model& m_;

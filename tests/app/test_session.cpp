@@ -89,7 +89,7 @@ TEST(Session, ReloadOfABadFileKeepsTheOldModelAndShowsTheMessage) {
   bad.replace(bad.find(key), key.size(), "<subject height=\"-2\"");
   write(path, bad);
   EXPECT_FALSE(s.reload());
-  EXPECT_EQ(s.errors(), path + ":14: error: subject height must be > 0, got -2");
+  EXPECT_EQ(s.errors(), path + ":14: error: key 'subject.height': must be > 0, got -2");
   EXPECT_EQ(s.status(), "could not load " + path + ": keeping deleva_male");
   EXPECT_EQ(s.model().subject.height, 1.741);
   EXPECT_NEAR(s.simulation().time(), 0.010, 1e-12);  // the old simulation goes on

@@ -104,7 +104,7 @@ TEST(BadInput, NanAndInf) {
 
 TEST(BadInput, OutOfRange) {
   EXPECT_EQ(load_messages(model_with(3, R"(  <subject height="1.8" mass="-80"/>)")),
-            "m.xml:3: error: subject mass must be > 0, got -80\n");
+            "m.xml:3: error: key 'subject.mass': must be > 0, got -80\n");
   EXPECT_EQ(
       load_messages(model_with(
           6,
