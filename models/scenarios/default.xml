@@ -49,7 +49,11 @@
     <angle coordinate="shoulder_r.abd" deg="8"/>
   </initial_pose>
   <excitations default="0.05"/>
-  <platform motion="sine" amplitude="0.005" frequency="2" phase="0"/>
+  <!-- ramp: the sine fades in over its first second (two cycles at 2 Hz), so the platform
+       starts at rest with no step in velocity or acceleration (at phase 0 without a ramp the
+       feet got a 63 mm/s velocity step at t = 0; docs/scenario-format.md "<platform>"). 1 s:
+       long against one period (0.5 s), short against the 10 s run. -->
+  <platform motion="sine" amplitude="0.005" frequency="2" phase="0" ramp="1"/>
   <record rate="100" channels="*"/>
   <snapshots times="0 5"/>
 </vibwalk_scenario>

@@ -63,6 +63,10 @@ std::vector<KeySpec> make_specs() {
            "the platform's mediolateral motion"),
       word("platform.file", "a CSV file time,z [s, m]", "(none)",
            "motion csv from this file (sets platform.motion=csv)"),
+      // 0 by default: a scenario without the key moves as before.
+      num("platform.ramp", "s", nonneg, "0",
+          "fade the motion in over this time (quintic: no step in position, velocity or "
+          "acceleration)"),
       num("platform.roll.amplitude", "deg", any, "0", "roll about +X: one sine's amplitude"),
       num("platform.roll.frequency", "Hz", nonneg, "0", "the roll sine's frequency"),
       num("platform.roll.phase", "deg", any, "0", "the roll sine's phase"),

@@ -184,6 +184,8 @@ void add_run_keys(Adder& add, Model& m, Scenario& s) {
         s.platform.kind = PlatformKind::csv;
         return "";
       });
+  add("platform.ramp", "platform.ramp", number_of(s.platform.ramp),
+      number_into(s.platform.ramp, "platform.ramp"));
   add("platform.roll.amplitude", "platform.roll.amplitude", roll_of(s, &Sine::amplitude),
       roll_into(s, &Sine::amplitude, "platform.roll.amplitude"));
   add("platform.roll.frequency", "platform.roll.frequency", roll_of(s, &Sine::frequency),

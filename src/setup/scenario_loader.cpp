@@ -325,24 +325,24 @@ class ScenarioParser {
     r_.check_children(e, {"sine", "roll"});
     const std::string motion = r_.text(e, "motion", false).value_or("still");
     if (motion == "still") {
-      r_.check_attributes(e, {"motion"});
+      r_.check_attributes(e, {"motion", "ramp"});
       p.kind = PlatformKind::still;
     } else if (motion == "none") {
       r_.check_attributes(e, {"motion"});
       p.kind = PlatformKind::none;
     } else if (motion == "sine") {
-      r_.check_attributes(e, {"motion", "amplitude", "frequency", "phase"});
+      r_.check_attributes(e, {"motion", "amplitude", "frequency", "phase", "ramp"});
       p.kind = PlatformKind::sine;
       if (const auto sn = parse_sine(e, false)) p.sine = *sn;
     } else if (motion == "sines") {
-      r_.check_attributes(e, {"motion"});
+      r_.check_attributes(e, {"motion", "ramp"});
       p.kind = PlatformKind::sines;
       for (const XMLElement* c = e->FirstChildElement("sine"); c; c = c->NextSiblingElement("sine"))
         if (const auto sn = parse_sine(c)) p.sines.push_back(*sn);
       if (!e->FirstChildElement("sine"))
         r_.error(e, "<platform motion=\"sines\"> needs at least one <sine amplitude frequency/>");
     } else if (motion == "csv") {
-      r_.check_attributes(e, {"motion", "file"});
+      r_.check_attributes(e, {"motion", "file", "ramp"});
       p.kind = PlatformKind::csv;
       if (const auto f = r_.text(e, "file", true)) {
         p.file = resolve_relative(r_.path(), *f);
@@ -360,6 +360,9 @@ class ScenarioParser {
                  "<sine> children are only read with <platform motion=\"sines\">");
     for (const XMLElement* c = e->FirstChildElement("roll"); c; c = c->NextSiblingElement("roll"))
       if (const auto sn = parse_sine(c)) p.roll.push_back(*sn);
+    if (p.kind != PlatformKind::none)
+      if (const auto r = r_.number(e, "ramp", false); r && key_ok(e, "platform.ramp", *r))
+        p.ramp = *r;
   }
 
   void parse_record(const XMLElement* e, Scenario& s) {

@@ -162,6 +162,7 @@ std::optional<PlatformMotion> make_platform_motion(const PlatformSpec& spec, std
     }
   }
   if (!spec.roll.empty()) m.with_roll(spec.roll);
+  m.with_ramp(spec.ramp);
   return m;
 }
 

@@ -123,7 +123,37 @@ PlatformMotion& PlatformMotion::with_roll(std::vector<Sine> roll_deg) {
   return *this;
 }
 
+PlatformMotion& PlatformMotion::with_ramp(double seconds) {
+  ramp_ = seconds > 0 ? seconds : 0;
+  return *this;
+}
+
+namespace {
+/// x(t) e(t) with e the ramp's envelope: value, first and second derivative by the product
+/// rule (e, e1, e2 are the envelope and its derivatives in t).
+void fade(double& x, double& v, double& a, double e, double e1, double e2) {
+  const double x0 = x, v0 = v;
+  x = e * x0;
+  v = e1 * x0 + e * v0;
+  a = e2 * x0 + 2 * e1 * v0 + e * a;
+}
+}  // namespace
+
 PlatformState PlatformMotion::at(double t) const {
+  PlatformState s = unramped(t);
+  if (ramp_ > 0 && t < ramp_) {
+    const double u = std::max(0.0, t / ramp_);
+    const double u2 = u * u, u3 = u2 * u;
+    const double e = u3 * (10 - 15 * u + 6 * u2);
+    const double e1 = 30 * u2 * (1 - u) * (1 - u) / ramp_;
+    const double e2 = 60 * u * (1 - u) * (1 - 2 * u) / (ramp_ * ramp_);
+    fade(s.z, s.vz, s.az, e, e1, e2);
+    fade(s.roll, s.roll_rate, s.roll_acc, e, e1, e2);
+  }
+  return s;
+}
+
+PlatformState PlatformMotion::unramped(double t) const {
   PlatformState s;
   add_sines(z_, t, s.z, s.vz, s.az);
   if (!t_.empty()) {

@@ -3,5 +3,6 @@ vibwalk_add_test(setup_tests
   test_parameters.cpp
   test_controller_spec.cpp
   test_key_table.cpp
+  test_platform_ramp_key.cpp
 )
 target_link_libraries(setup_tests PRIVATE vibwalk_setup)

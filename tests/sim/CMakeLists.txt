@@ -1,5 +1,6 @@
 vibwalk_add_test(sim_tests
   test_platform_motion.cpp
+  test_platform_ramp.cpp
   test_platform_contact.cpp
   test_determinism.cpp
   test_channels.cpp

@@ -119,6 +119,7 @@ struct PlatformSpec {
   std::vector<Sine> sines;  ///< kind sines
   std::string file;         ///< kind csv (resolved path)
   std::vector<Sine> roll;   ///< roll about +X (amplitudes [deg])
+  double ramp = 0;          ///< [s] fade-in of the whole motion (PlatformMotion::with_ramp)
   int line = 0;
 };
 

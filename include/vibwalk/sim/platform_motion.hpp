@@ -39,6 +39,13 @@ class PlatformMotion {
   /// Adds a roll about +X (amplitudes in degrees), through the top surface's centre line.
   PlatformMotion& with_roll(std::vector<Sine> roll_deg);
 
+  /// Fades the whole motion (z and roll) in over its first `seconds` (0: none): the motion
+  /// times e(t / seconds), e(u) = 10u^3 - 15u^4 + 6u^5 (quintic smoothstep), whose first and
+  /// second derivatives are 0 at both ends, so that position, velocity and acceleration
+  /// start from 0 and join the full motion without a step.
+  PlatformMotion& with_ramp(double seconds);
+  double ramp() const { return ramp_; }
+
   /// Position, velocity and acceleration at time t (analytic for the sines).
   PlatformState at(double t) const;
 
@@ -46,9 +53,11 @@ class PlatformMotion {
   bool is_series() const { return !t_.empty(); }
 
  private:
+  PlatformState unramped(double t) const;
   std::vector<Sine> z_;
   std::vector<Sine> roll_;
   std::vector<double> t_, zs_, slope_;  ///< series samples and Hermite tangents
+  double ramp_ = 0;                     ///< [s] fade-in (with_ramp)
 };
 
 }  // namespace vibwalk
