@@ -4,13 +4,18 @@ command per case, so that the list runs in parallel here (xargs -P, GNU parallel
 Slurm job array unchanged.
 
   sweep.py cases OUT_DIR [--substep H] [--duration T] [--run PATH] [--scenario FILE]
+                         [--amplitudes A,A,...] [--frequencies F,F,...] [--max-acc ACC]
+                         [--extra A:F,A:F,...] [--plots png|svg|none]
                                                                     one command per line
   sweep.py sensitivity OUT_DIR [--duration T] [--run PATH] [--controller pd|reflex|hab_had]
                                                                     one command per line
   sweep.py collect OUT_DIR                                          summary CSV on stdout
+                                  (every summary.json below OUT_DIR, whatever the folder names;
+                                   amplitude and frequency from each run's parameters)
   sweep.py collect-sensitivity OUT_DIR [--controller C]             sensitivity CSV on stdout
 
-Cases: platform amplitude 5, 10, 20, 50 mm x frequency 0.5, 0.75, 1, 1.5, 2, 3, 4 Hz,
+Cases (the defaults of --amplitudes [m], --frequencies [Hz], --max-acc [m/s^2], --extra):
+platform amplitude 5, 10, 20, 50 mm x frequency 0.5, 0.75, 1, 1.5, 2, 3, 4 Hz,
 keeping the peak platform acceleration A (2 pi f)^2 at or below 3.2 m/s^2 ("about 3"),
 plus 3 mm at 5 Hz (5 mm at 5 Hz would be 4.9 m/s^2), so that the frequency axis reaches 5 Hz.
 Sensitivity: three of those cases, each with one controller gain group or contact
@@ -93,12 +98,36 @@ CONTROLLERS = {
 }
 
 
-def cases():
-    for a in AMPLITUDES:
-        for f in FREQUENCIES:
-            if a * (2 * math.pi * f) ** 2 <= MAX_ACC:
+def cases(amplitudes=None, frequencies=None, max_acc=None, extra=None):
+    """The grid: every amplitude x frequency with a peak acceleration <= max_acc, then extra."""
+    amplitudes = AMPLITUDES if amplitudes is None else amplitudes
+    frequencies = FREQUENCIES if frequencies is None else frequencies
+    max_acc = MAX_ACC if max_acc is None else max_acc
+    for a in amplitudes:
+        for f in frequencies:
+            if a * (2 * math.pi * f) ** 2 <= max_acc:
                 yield a, f
-    yield from EXTRA
+    yield from (EXTRA if extra is None else extra)
+
+
+def number_list(text, what):
+    try:
+        return [float(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        sys.exit(f"sweep.py: error: {what} must be numbers separated by commas, got '{text}'")
+
+
+def pair_list(text):
+    out = []
+    for item in (v for v in text.split(",") if v.strip()):
+        a, sep, f = item.partition(":")
+        try:
+            out.append((float(a), float(f)))
+        except ValueError:
+            sep = ""
+        if not sep:
+            sys.exit(f"sweep.py: error: --extra needs AMPLITUDE:FREQUENCY pairs, got '{item}'")
+    return out
 
 
 def case_name(a, f):
@@ -108,7 +137,7 @@ def case_name(a, f):
 BASE_CASE = os.path.join(ROOT, "models", "scenarios", "standing.xml")
 
 
-def command(run, out, a, f, duration, extra, scenario=BASE_CASE):
+def command(run, out, a, f, duration, extra, scenario=BASE_CASE, plots=None):
     cmd = [run, scenario, "--out", out,
            "--set", f"platform.amplitude={a}", "--set", f"platform.frequency={f}",
            # Start at the turning point (zero velocity): a sine from z = 0 starts with
@@ -119,13 +148,16 @@ def command(run, out, a, f, duration, extra, scenario=BASE_CASE):
            "--set", "record.channels=com.* platform.* grf.* cop.* seg.sacrum.* seg.spine.* seg.head.*"]
     for s in extra:
         cmd += ["--set", s]
+    if plots:
+        cmd += ["--plots", plots]
     return shlex.join(cmd)
 
 
-def print_cases(out, substep, duration, run, scenario):
-    for a, f in cases():
+def print_cases(out, substep, duration, run, scenario, grid=None, plots=None):
+    for a, f in cases(**(grid or {})):
         extra = [f"substep={substep}"] if substep else []
-        print(command(run, os.path.join(out, case_name(a, f)), a, f, duration, extra, scenario))
+        print(command(run, os.path.join(out, case_name(a, f)), a, f, duration, extra, scenario,
+                      plots))
 
 
 def print_sensitivity(out, duration, run, controller):
@@ -213,12 +245,40 @@ def load(path):
         return None
 
 
+def run_folders(out):
+    """Every folder below out (out included) that holds a summary.json, sorted."""
+    found = []
+    for folder, _, files in os.walk(out):
+        if "summary.json" in files:
+            found.append(folder)
+    return sorted(found)
+
+
+def amplitude_frequency(summary):
+    """The run's platform.amplitude and platform.frequency (its resolved parameters)."""
+    p = summary.get("provenance", {}).get("parameters", {})
+    try:
+        return float(p["platform.amplitude"]), float(p["platform.frequency"])
+    except (KeyError, TypeError, ValueError):
+        return float("nan"), float("nan")
+
+
 def collect(out):
-    print(",".join(COLUMNS))
-    for a, f in cases():
-        s = load(os.path.join(out, case_name(a, f), "summary.json"))
-        if s:
-            print(fmt(row_of(s, a, f)))
+    """One row per run folder below out, by amplitude then frequency; the folder (relative to
+    out) last, so that the columns of scripts/study/plot_study.sh keep their numbers."""
+    print(",".join(COLUMNS + ["run"]))
+    rows = []
+    for folder in run_folders(out):
+        s = load(os.path.join(folder, "summary.json"))
+        if not s or "measures" not in s:
+            continue
+        a, f = amplitude_frequency(s)
+        try:
+            rows.append((a, f, fmt(row_of(s, a, f)) + "," + os.path.relpath(folder, out)))
+        except (KeyError, IndexError, TypeError) as e:
+            print(f"sweep.py: {folder}/summary.json: no {e} in its measures", file=sys.stderr)
+    for _, _, line in sorted(rows, key=lambda r: (r[0], r[1], r[2])):
+        print(line)
 
 
 def collect_sensitivity(out, controller):
@@ -238,8 +298,17 @@ if __name__ == "__main__":
     opt = dict(zip(args[::2], args[1::2]))
     run = opt.get("--run", os.path.join(ROOT, "build", "src", "cli", "vibwalk-run"))
     if sys.argv[1] == "cases":
+        grid = {}
+        if "--amplitudes" in opt:
+            grid["amplitudes"] = number_list(opt["--amplitudes"], "--amplitudes")
+        if "--frequencies" in opt:
+            grid["frequencies"] = number_list(opt["--frequencies"], "--frequencies")
+        if "--max-acc" in opt:
+            grid["max_acc"] = number_list(opt["--max-acc"], "--max-acc")[0]
+        if "--extra" in opt:
+            grid["extra"] = pair_list(opt["--extra"])
         print_cases(sys.argv[2], opt.get("--substep"), opt.get("--duration", "10"), run,
-                    os.path.abspath(opt.get("--scenario", BASE_CASE)))
+                    os.path.abspath(opt.get("--scenario", BASE_CASE)), grid, opt.get("--plots"))
     elif sys.argv[1] == "sensitivity":
         print_sensitivity(sys.argv[2], opt.get("--duration", "10"), run,
                           opt.get("--controller", "pd"))
