@@ -12,7 +12,7 @@ ChannelRecorder::~ChannelRecorder() {
 }
 
 bool ChannelRecorder::start(const std::vector<Channel>& channels, const std::string& dir,
-                            long every, std::string* error) {
+                            long every, std::string* error, const std::string& name) {
   stop(nullptr);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -21,7 +21,9 @@ bool ChannelRecorder::start(const std::vector<Channel>& channels, const std::str
     return false;
   }
   auto files = std::make_unique<runner::OutputFiles>();
-  if (!files->open(dir, channels, error)) return false;
+  runner::ChannelFileOptions options;
+  options.sto_name = name;
+  if (!files->open(dir, channels, error, options)) return false;
   channels_ = channels;
   files_ = std::move(files);
   dir_ = dir;

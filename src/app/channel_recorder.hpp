@@ -23,9 +23,9 @@ class ChannelRecorder {
   ~ChannelRecorder();
 
   /// Starts writing `channels` into `dir` (created if needed), one row every `every`
-  /// substeps.
+  /// substeps; `name` is the STO's name line (runner::storage_name of the scenario's).
   bool start(const std::vector<Channel>& channels, const std::string& dir, long every,
-             std::string* error);
+             std::string* error, const std::string& name = "channels");
   /// True when a row is due at substep `step` (recording and a multiple of the interval).
   bool due(long step) const { return files_ && step % every_ == 0; }
   /// Writes one row (values in channel order, time first).

@@ -10,6 +10,7 @@
 #include "vibwalk/model/loader.hpp"
 #include "vibwalk/model/number_format.hpp"
 #include "vibwalk/render/scene_builder.hpp"
+#include "vibwalk/runner/output_files.hpp"
 #include "vibwalk/setup/file_kind.hpp"
 
 namespace vibwalk::app {
@@ -413,7 +414,8 @@ bool Session::start_recording(const std::string& dir) {
   const double h = simulation().substep();
   const long every = std::max(1L, std::lround(1.0 / (settings_.record_rate * h)));
   std::string e;
-  if (!recorder_.start(run_->channels().selected(), dir, every, &e)) {
+  if (!recorder_.start(run_->channels().selected(), dir, every, &e,
+                       runner::storage_name(setup_->scenario.name))) {
     errors_ = e;
     return false;
   }

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <string>
 
+#include "list_keys.hpp"
 #include "run_command.hpp"
 #include "snapshot_model.hpp"
 #include "vibwalk/model/describe.hpp"
@@ -14,8 +15,9 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: vibwalk-run SCENARIO.xml --out DIR [--set KEY=VALUE]... [--snapshot T]...\n"
-    "                   [--video FPS] [--stop-after T]\n"
-    "       vibwalk-run --list-keys SCENARIO.xml\n"
+    "                   [--video FPS] [--csv-units header|row] [--plots png|svg|none]\n"
+    "                   [--stop-after T]\n"
+    "       vibwalk-run --list-keys SCENARIO.xml|MODEL.xml [PATTERN]\n"
     "       vibwalk-run --key-table\n"
     "       vibwalk-run --describe MODEL.xml\n"
     "       vibwalk-run --snapshot-model MODEL.xml --out DIR\n"
@@ -31,9 +33,16 @@ constexpr const char* kUsage =
     "                        muscle.VAS_L.f_max=5000, joint.*.stiffness=800\n"
     "  --snapshot T          also write DIR/snapshot_<T>.png at simulated time T [s]\n"
     "  --video FPS           write DIR/frames/frame_000000.png... and DIR/video.mp4 (ffmpeg)\n"
+    "  --csv-units header|row\n"
+    "                        units in channels.csv: \"com.x [m]\" names, or a second\n"
+    "                        line of units (default none: names only)\n"
+    "  --plots png|svg|none  DIR/plots.png (default) or plots.svg: the run's key channels\n"
+    "                        drawn by gnuplot (a warning when gnuplot is missing)\n"
     "  --stop-after T        stop as if interrupted at simulated time T [s] (for tests)\n"
-    "  --list-keys SCENARIO.xml\n"
-    "                        print every --set key with its value and unit\n"
+    "  --list-keys FILE [PATTERN]\n"
+    "                        print every --set key of a scenario or model file (those\n"
+    "                        matching PATTERN, e.g. 'platform.*') with value and unit;\n"
+    "                        keys the controller never reads are marked (inactive: ...)\n"
     "  --key-table           print the key table (unit, range, default, meaning) as the\n"
     "                        markdown of docs/scenario-format.md\n"
     "  --describe MODEL.xml  print the resolved model as JSON on stdout (exit 0);\n"
@@ -66,8 +75,8 @@ int main(int argc, char** argv) {
     std::cout << vibwalk::setup::key_table_markdown();
     return 0;
   }
-  if (argc == 3 && std::strcmp(argv[1], "--list-keys") == 0)
-    return vibwalk::cli::list_keys(argv[2]);
+  if ((argc == 3 || argc == 4) && std::strcmp(argv[1], "--list-keys") == 0)
+    return vibwalk::cli::list_keys(argv[2], argc == 4 ? argv[3] : nullptr);
   if (argc >= 2 && argv[1][0] != '-') return vibwalk::cli::run_command(argc, argv, 1);
   std::cerr << "vibwalk-run: error: unknown arguments\n" << kUsage;
   return 2;

@@ -11,7 +11,6 @@
 #include "offscreen_frames.hpp"
 #include "vibwalk/model/loader.hpp"
 #include "vibwalk/runner/run.hpp"
-#include "vibwalk/setup/parameters.hpp"
 #include "xml_reader.hpp"
 
 namespace vibwalk::cli {
@@ -42,13 +41,20 @@ int run_command(int argc, char** argv, int first) {
   runner::RunRequest request;
   request.scenario_path = argv[first];
   double stop_at = -1;
+  request.plots = runner::PlotFormat::png;  // a page of plots by default (docs/cli.md)
   for (int i = first + 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
     if (a == "--out" && has_value) {
       request.out_dir = argv[++i];
     } else if (a == "--set" && has_value) {
-      request.sets.push_back(argv[++i]);
+      const std::string kv = argv[++i];
+      // `--set platform.amplitude 0.01`: say what is expected instead of calling 0.01 an
+      // unknown argument.
+      if (kv.find('=') == std::string::npos && i + 1 < argc && argv[i + 1][0] != '-')
+        return usage_error("--set expects KEY=VALUE, got '" + kv + "' '" + argv[i + 1] +
+                           "': write --set " + kv + "=" + argv[i + 1]);
+      request.sets.push_back(kv);
     } else if (a == "--snapshot" && has_value) {
       double t = 0;
       if (!parse_seconds(argv[++i], t))
@@ -60,12 +66,32 @@ int run_command(int argc, char** argv, int first) {
         return usage_error("--video needs a frame rate > 0 [1/s], got '" + std::string(argv[i]) +
                            "'");
       request.video_fps = fps;
+    } else if (a == "--csv-units" && has_value) {
+      const std::string v = argv[++i];
+      if (v == "header")
+        request.csv_units = runner::CsvUnits::header;
+      else if (v == "row")
+        request.csv_units = runner::CsvUnits::row;
+      else if (v == "none")
+        request.csv_units = runner::CsvUnits::none;
+      else
+        return usage_error("--csv-units must be header, row or none, got '" + v + "'");
+    } else if (a == "--plots" && has_value) {
+      const std::string v = argv[++i];
+      if (v == "png")
+        request.plots = runner::PlotFormat::png;
+      else if (v == "svg")
+        request.plots = runner::PlotFormat::svg;
+      else if (v == "none")
+        request.plots = runner::PlotFormat::none;
+      else
+        return usage_error("--plots must be png, svg or none, got '" + v + "'");
     } else if (a == "--stop-after" && has_value) {
       if (!parse_seconds(argv[++i], stop_at) || stop_at < 0)
         return usage_error("--stop-after needs a time >= 0 [s], got '" + std::string(argv[i]) +
                            "'");
     } else if (a == "--out" || a == "--set" || a == "--snapshot" || a == "--video" ||
-               a == "--stop-after") {
+               a == "--stop-after" || a == "--csv-units" || a == "--plots") {
       return usage_error(a + " needs a value");
     } else {
       return usage_error("unknown argument '" + a + "'");
@@ -92,21 +118,6 @@ int run_command(int argc, char** argv, int first) {
   hooks.progress_is_terminal = isatty(fileno(stderr)) != 0;
   hooks.stop_at = stop_at;
   return runner::run_scenario(request, hooks, std::cerr);
-}
-
-int list_keys(const char* scenario_path) {
-  Diagnostics diag;
-  runner::RunRequest request;
-  request.scenario_path = scenario_path;
-  auto run = runner::prepare_run(request, diag);
-  std::cerr << diag.format();
-  if (!run) return runner::kExitBadInput;
-  Model model = *run->model;  // the table edits what it lists: a private copy
-  setup::Scenario scenario = run->scenario;
-  setup::ParameterTable table(model, scenario);
-  for (const auto& p : table.all())
-    std::cout << p.key << " = " << p.get() << (p.unit.empty() ? "" : " [" + p.unit + "]") << "\n";
-  return 0;
 }
 
 }  // namespace vibwalk::cli

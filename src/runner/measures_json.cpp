@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <complex>
+#include <cstdio>
 
 namespace vibwalk::runner {
 
@@ -130,6 +131,31 @@ nlohmann::ordered_json measures_json(const measures::StandingSummary& s) {
         "motion is not measured";
   }
   return j;
+}
+
+std::vector<std::string> measures_caption(const measures::StandingSummary& s) {
+  char buf[256];
+  std::vector<std::string> lines;
+  // mm: the sway and the margins are millimetres to centimetres.
+  std::snprintf(buf, sizeof buf,
+                "measures over %.2f s: COM excursion (z, relative to the platform) %.1f mm; "
+                "margin of stability min %.1f mm; platform z peak %.1f mm, a_z peak %.3f g",
+                s.duration, 1e3 * s.com_excursion, 1e3 * s.margin_of_stability.min,
+                1e3 * s.platform_z.peak, s.frame_acceleration_peak);
+  lines.push_back(buf);
+  std::string t = "transmissibility (RMS a_z / platform's):";
+  for (const auto& g : s.segments) {
+    std::snprintf(buf, sizeof buf, " %s %.2f", g.name.c_str(), g.transmissibility);
+    t += buf;
+  }
+  if (!s.segments.empty()) lines.push_back(t);
+  if (s.fell) {
+    std::snprintf(buf, sizeof buf, "fell at t = %.3f s: ", s.fall_time);
+    lines.push_back(buf + s.fall_reason);
+  } else {
+    lines.push_back("did not fall");
+  }
+  return lines;
 }
 
 }  // namespace vibwalk::runner

@@ -3,11 +3,16 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "vibwalk/sim/measures/standing_measures.hpp"
 
 namespace vibwalk::runner {
 
 nlohmann::ordered_json measures_json(const measures::StandingSummary& s);
+/// Two or three lines of the study's values for the caption of plots.png: COM excursion,
+/// margin of stability, platform peak, transmissibility per segment, fall.
+std::vector<std::string> measures_caption(const measures::StandingSummary& s);
 
 }  // namespace vibwalk::runner

@@ -15,10 +15,18 @@
 
 namespace vibwalk::runner {
 
+std::string storage_name(const std::string& name) {
+  std::string out;
+  for (unsigned char c : name) out += c < 0x20 || c == 0x7f ? ' ' : static_cast<char>(c);
+  const bool blank = out.find_first_not_of(' ') == std::string::npos;
+  return blank ? "channels" : out;
+}
+
 bool OutputFiles::open(const std::string& dir, const std::vector<Channel>& channels,
-                       std::string* error) {
+                       std::string* error, const ChannelFileOptions& options) {
   dir_ = dir;
   channels_ = channels;
+  options_ = options;
   stats_.assign(channels.size(), {});
   // channels.sto.rows is a scratch file: PartFile names it channels.sto.rows.part.
   if (!csv_.open(dir + "/channels.csv", error) ||
@@ -26,8 +34,16 @@ bool OutputFiles::open(const std::string& dir, const std::vector<Channel>& chann
     return false;
   open_ = true;
   line_.clear();
-  for (size_t i = 0; i < channels.size(); ++i) line_ += (i ? "," : "") + channels[i].name;
+  const bool in_header = options.csv_units == CsvUnits::header;
+  for (size_t i = 0; i < channels.size(); ++i) {
+    line_ += (i ? "," : "") + channels[i].name;
+    if (in_header && !channels[i].unit.empty()) line_ += " [" + channels[i].unit + "]";
+  }
   line_ += '\n';
+  if (options.csv_units == CsvUnits::row) {
+    for (size_t i = 0; i < channels.size(); ++i) line_ += (i ? "," : "") + channels[i].unit;
+    line_ += '\n';
+  }
   ok_ = csv_.write(line_);
   return ok_;
 }
@@ -73,7 +89,7 @@ bool OutputFiles::finish(std::string* error) {
   if (!sto_rows_.close(error) || !csv_.close(error)) return false;
   io::PartFile sto;
   if (!sto.open(dir_ + "/channels.sto", error)) return false;
-  std::string head = "channels\nversion=1\nnRows=" + std::to_string(rows_) +
+  std::string head = options_.sto_name + "\nversion=1\nnRows=" + std::to_string(rows_) +
                      "\nnColumns=" + std::to_string(channels_.size()) +
                      "\ninDegrees=yes\nendheader\n";
   for (size_t i = 0; i < channels_.size(); ++i) head += (i ? "\t" : "") + channels_[i].name;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -15,6 +16,7 @@
 #include "summary.hpp"
 #include "vibwalk/runner/output_dir.hpp"
 #include "vibwalk/runner/output_files.hpp"
+#include "vibwalk/runner/plots.hpp"
 #include "vibwalk/setup/run.hpp"
 #include "vibwalk/sim/sample_observer.hpp"
 #include "xml_reader.hpp"
@@ -101,7 +103,10 @@ RunResult execute_run(std::shared_ptr<const setup::RunSetup> setup, const RunReq
     return r;
   }
   OutputFiles files;
-  if (!files.open(dir, channels.selected(), &error)) {
+  ChannelFileOptions file_options;
+  file_options.csv_units = request.csv_units;
+  file_options.sto_name = storage_name(setup->scenario.name);
+  if (!files.open(dir, channels.selected(), &error, file_options)) {
     r.exit_code = kExitFailed;
     r.end = RunEnd::failed;
     r.message = error;
@@ -233,7 +238,8 @@ RunResult execute_run(std::shared_ptr<const setup::RunSetup> setup, const RunReq
     outputs["frames"] = "frames";
     outputs["video"] = written ? nlohmann::ordered_json("video.mp4") : nlohmann::ordered_json();
     outputs["video_message"] = what;
-    if (!written) warnings.push_back("video: " + what);
+    // On stderr too (docs/cli.md): without ffmpeg the frames are all a run leaves.
+    if (!written) frame_warning("video: " + what);
   }
 
   switch (r.end) {
@@ -255,6 +261,30 @@ RunResult execute_run(std::shared_ptr<const setup::RunSetup> setup, const RunReq
   }
   nlohmann::ordered_json measures_out;
   if (run->measures()) measures_out = measures_json(run->measures()->summary());
+  if (request.plots != PlotFormat::none) {
+    // Drawn from the channels.csv just written (none when writing it failed).
+    PlotResult p;
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(dir + "/channels.csv", ec)) {
+      PlotRequest pr;
+      pr.dir = dir;
+      pr.format = request.plots;
+      pr.channels = channels.selected();
+      pr.csv_units = request.csv_units;
+      char line[160];
+      std::snprintf(line, sizeof line, ": %s, %.3f s simulated", to_string(r.end), r.simulated);
+      pr.title = (setup->scenario.name.empty() ? std::string("run") : setup->scenario.name) + " (" +
+                 std::filesystem::path(setup->scenario.path).filename().string() + ")" + line;
+      if (run->measures()) pr.caption = measures_caption(run->measures()->summary());
+      p = write_plots(pr);
+    } else {
+      p.message = "no channels.csv to plot";
+    }
+    outputs["plots"] = p.written ? nlohmann::ordered_json(p.file) : nlohmann::ordered_json();
+    outputs["plots_message"] = p.message;
+    outputs["plots_seconds"] = p.seconds;
+    if (!p.written) frame_warning("plots: " + p.message);
+  }
   if (run->fell()) r.fall_time = run->measures()->summary_fall_time();
   std::vector<std::pair<std::string, std::string>> inputs;
   for (const std::string& f : setup->input_files) inputs.emplace_back(f, fnv1a64_file(f));

@@ -5,7 +5,7 @@ vibwalk_add_test(runner_speed_tests test_speed_settings.cpp)
 target_link_libraries(runner_speed_tests PRIVATE vibwalk_runner nlohmann_json::nlohmann_json)
 target_link_libraries(runner_tests PRIVATE vibwalk_runner nlohmann_json::nlohmann_json)
 
-vibwalk_add_test(runner_cli_tests test_run_cli.cpp test_robust_cli.cpp)
+vibwalk_add_test(runner_cli_tests test_run_cli.cpp test_robust_cli.cpp test_cli_keys_units.cpp)
 target_link_libraries(runner_cli_tests PRIVATE vibwalk_runner nlohmann_json::nlohmann_json)
 target_compile_definitions(runner_cli_tests PRIVATE VIBWALK_RUN="$<TARGET_FILE:vibwalk-run>")
 add_dependencies(runner_cli_tests vibwalk-run)
@@ -14,3 +14,11 @@ vibwalk_add_test(runner_thesis_tests test_thesis_scenarios.cpp)
 target_link_libraries(runner_thesis_tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(runner_thesis_tests PRIVATE VIBWALK_RUN="$<TARGET_FILE:vibwalk-run>")
 add_dependencies(runner_thesis_tests vibwalk-run)
+
+# plots.png through gnuplot (issue 19): the script alone, and the page of a short default run.
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+vibwalk_add_test(runner_plot_tests test_plots.cpp)
+target_link_libraries(runner_plot_tests PRIVATE vibwalk_runner nlohmann_json::nlohmann_json
+  PkgConfig::STB)
+target_compile_definitions(runner_plot_tests PRIVATE VIBWALK_RUN="$<TARGET_FILE:vibwalk-run>")
+add_dependencies(runner_plot_tests vibwalk-run)

@@ -65,7 +65,7 @@ TEST(Run, CsvStoAndSummaryAgree) {
   EXPECT_EQ(csv.names, sto.names);
   EXPECT_EQ(csv.rows, sto.rows);
   EXPECT_EQ(csv.names[0], "time");
-  EXPECT_EQ(header, (std::vector<std::string>{"channels", "version=1", "nRows=11",
+  EXPECT_EQ(header, (std::vector<std::string>{"t", "version=1", "nRows=11",
                                               "nColumns=" + std::to_string(csv.names.size()),
                                               "inDegrees=yes"}));
   EXPECT_EQ(j["rows"], 11);

@@ -19,6 +19,21 @@ struct ChannelStats {
   double min = 0, max = 0, final = 0;
 };
 
+/// Units in channels.csv (`--csv-units`): none (the default: one header line of names,
+/// which scripts and pandas read as they are), header ("com.x [m]"), or row (a second line
+/// of units under the names). channels.sto never carries them (OpenSim reads names only).
+enum class CsvUnits { none, header, row };
+
+struct ChannelFileOptions {
+  CsvUnits csv_units = CsvUnits::none;
+  /// The STO's first line (OpenSim's name of the storage): the scenario's name.
+  std::string sto_name = "channels";
+};
+
+/// The STO name line for a scenario named `name`: the name with line breaks and other
+/// control characters as spaces; "channels" when it is empty.
+std::string storage_name(const std::string& name);
+
 class OutputFiles {
  public:
   OutputFiles() = default;
@@ -26,7 +41,8 @@ class OutputFiles {
   OutputFiles& operator=(const OutputFiles&) = delete;
 
   /// Opens DIR/channels.csv.part and DIR/channels.sto.rows.part and writes the CSV header.
-  bool open(const std::string& dir, const std::vector<Channel>& channels, std::string* error);
+  bool open(const std::string& dir, const std::vector<Channel>& channels, std::string* error,
+            const ChannelFileOptions& options = {});
   /// One sample (values in channel order, time first). A row with a NaN or an infinity is
   /// not written: false, and non_finite() names the first such channel.
   bool write_row(const std::vector<double>& values);
@@ -41,6 +57,7 @@ class OutputFiles {
  private:
   std::string dir_;
   std::vector<Channel> channels_;
+  ChannelFileOptions options_;
   io::PartFile csv_, sto_rows_;
   bool open_ = false;
   std::string non_finite_;

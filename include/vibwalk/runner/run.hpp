@@ -13,6 +13,8 @@
 
 #include "vibwalk/model/diagnostics.hpp"
 #include "vibwalk/model/model.hpp"
+#include "vibwalk/runner/output_files.hpp"
+#include "vibwalk/runner/plots.hpp"
 #include "vibwalk/setup/run_setup.hpp"
 #include "vibwalk/sim/muscle_set.hpp"
 #include "vibwalk/sim/simulation.hpp"
@@ -30,9 +32,13 @@ constexpr int kExitInterrupted = 130;  ///< SIGINT (128 + 2); SIGTERM gives 143
 struct RunRequest {
   std::string scenario_path;
   std::string out_dir;
-  std::vector<std::string> sets;       ///< "key=value", applied in order after the scenario
-  std::vector<double> snapshot_times;  ///< [s], besides the scenario's
-  double video_fps = 0;                ///< > 0: frames (and video.mp4) at this rate
+  std::vector<std::string> sets;        ///< "key=value", applied in order after the scenario
+  std::vector<double> snapshot_times;   ///< [s], besides the scenario's
+  double video_fps = 0;                 ///< > 0: frames (and video.mp4) at this rate
+  CsvUnits csv_units = CsvUnits::none;  ///< --csv-units (the default CSV has none)
+  /// DIR/plots.png or .svg (gnuplot). Off unless asked for: vibwalk-run asks for png by
+  /// default; Python runs and optimizer evaluations, which come here too, do not pay for it.
+  PlotFormat plots = PlotFormat::none;
 };
 
 /// What a frame shows (for snapshots and video frames).
