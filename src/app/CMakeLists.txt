@@ -8,6 +8,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 # plots, recorder, reload, picking) in a library the tests use without a window.
 add_library(vibwalk_app_core STATIC
   app_options.cpp
+  channel_history.cpp
   channel_recorder.cpp
   default_scene.cpp
   excitation_panel.cpp
@@ -28,6 +29,7 @@ target_link_libraries(vibwalk_app_core PUBLIC vibwalk_render vibwalk_model vibwa
 add_library(vibwalk_app_ui STATIC
   camera_input.cpp
   panels.cpp
+  time_plot.cpp
   view_panel.cpp
 )
 target_link_libraries(vibwalk_app_ui PUBLIC vibwalk_app_core PkgConfig::IMGUI

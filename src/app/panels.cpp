@@ -7,6 +7,9 @@
 #include <cstring>
 #include <tuple>
 
+#include "time_plot.hpp"
+#include "vibwalk/render/render_options.hpp"
+
 namespace vibwalk::app {
 
 namespace {
@@ -20,6 +23,13 @@ void copy(char* dst, size_t n, const std::string& s) {
 }
 
 const char* kSolverNames[] = {"Newton-Raphson", "velocity integration"};
+
+/// A collapsing section, open at start; the sections drawn open are listed in the ui.
+bool section(PanelUi& ui, const char* name) {
+  const bool open = ImGui::CollapsingHeader(name, ImGuiTreeNodeFlags_DefaultOpen);
+  if (open) ui.open_sections.push_back(name);
+  return open;
+}
 
 void simulation_section(Session& s, const FrameInfo& frame) {
   SimSettings& st = s.sim_settings();
@@ -51,7 +61,11 @@ void simulation_section(Session& s, const FrameInfo& frame) {
   if (s.clock().behind())
     ImGui::TextColored(ImVec4(1, 0.6f, 0.2f, 1), "falling behind (%.2f s dropped)",
                        s.clock().dropped());
-  if (sim.stopped()) ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "%s", sim.stop_message().c_str());
+  if (sim.stopped()) {  // wrapped: the guard's messages are longer than the panel is wide
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.3f, 0.3f, 1));
+    ImGui::TextWrapped("%s", sim.stop_message().c_str());
+    ImGui::PopStyleColor();
+  }
 }
 
 void muscle_row(Session& s, int i) {
@@ -150,53 +164,122 @@ void record_section(Session& s, PanelUi& ui) {
   if (ImGui::Button("screenshot")) ui.screenshot_requested = true;
 }
 
-void plot(const char* label, const RingBuffer& r, const char* unit) {
-  float lo, hi;
-  r.range(lo, hi);
-  if (hi - lo < 1e-6f) {
-    lo -= 0.5f * std::max(1e-3f, std::abs(lo) * 0.01f);
-    hi += 0.5f * std::max(1e-3f, std::abs(hi) * 0.01f);
+/// The traces of one plot: the named channels that the run records (metres shown as mm:
+/// the sway of the body and the platform is millimetres).
+std::vector<TimeTrace> traces_of(const ChannelHistory& h, const std::vector<std::string>& names) {
+  std::vector<TimeTrace> out;
+  for (size_t k = 0; k < names.size(); ++k) {
+    const int i = h.index(names[k]);
+    if (i < 0) continue;
+    TimeTrace t;
+    t.time = &h.time();
+    t.values = &h.values(i);
+    t.label = names[k];
+    t.unit = h.channels()[size_t(i)].unit;
+    if (t.unit == "m") {
+      t.scale = 1000;
+      t.unit = "mm";
+    }
+    t.colour = trace_colour(int(k));
+    out.push_back(t);
   }
-  char overlay[96];
-  std::snprintf(overlay, sizeof overlay, "%s %.4g %s", label, r.latest(), unit);
-  ImGui::PlotLines("##plot", r.data(), r.size(), r.offset(), overlay, lo, hi,
-                   ImVec2(ImGui::GetContentRegionAvail().x, 34));
+  return out;
 }
 
-void plots_window(Session& s, const PanelUi& ui, const FrameInfo& frame) {
+/// The plots a session starts with: the platform and the COM sideways, then the chosen
+/// muscle's excitation and activation, then its force.
+void default_plots(Session& s, PanelUi& ui) {
+  const ExcitationPanel& ex = s.excitations();
+  const std::string m = ex.size() > 0 ? ex.name(std::min(s.plot_muscle, ex.size() - 1)) : "";
+  ui.plots = {{"platform.z", "com.z"}, {m + ".excitation", m + ".activation"}, {m + ".force"}};
+}
+
+void channel_picker(const ChannelHistory& h, PanelUi& ui, std::vector<std::string>& names) {
+  if (ImGui::SmallButton("+ channel")) ImGui::OpenPopup("add");
+  if (ImGui::BeginPopup("add")) {
+    ImGui::SetNextItemWidth(220);
+    ImGui::InputText("filter", ui.plot_filter, sizeof ui.plot_filter);
+    ImGui::BeginChild("list", ImVec2(300, 220));
+    for (const Channel& c : h.channels()) {
+      if (c.name == "time" ||
+          (ui.plot_filter[0] && c.name.find(ui.plot_filter) == std::string::npos))
+        continue;
+      const std::string label = c.name + (c.unit.empty() ? "" : " [" + c.unit + "]");
+      if (ImGui::Selectable(label.c_str())) {
+        names.push_back(c.name);
+        ImGui::CloseCurrentPopup();
+      }
+    }
+    ImGui::EndChild();
+    ImGui::EndPopup();
+  }
+  for (size_t k = 0; k < names.size(); ++k) {
+    ImGui::SameLine();
+    ImGui::PushID(int(k));
+    if (ImGui::SmallButton(("x " + names[k]).c_str())) {
+      names.erase(names.begin() + long(k));
+      ImGui::PopID();
+      break;
+    }
+    ImGui::PopID();
+  }
+}
+
+void plots_window(Session& s, PanelUi& ui, const FrameInfo& frame) {
+  // Placed at the bottom right once; the user may move and resize it.
   ImGui::SetNextWindowPos(
       ImVec2(float(frame.width) - ui.plots_width, float(frame.height) - ui.plots_height),
-      ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(ui.plots_width, ui.plots_height), ImGuiCond_Always);
-  ImGui::Begin("Plots", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize);
-  const ExcitationPanel& ex = s.excitations();
-  const PlotTraces& p = s.plots();
-  if (ex.size() > 0 && s.plot_muscle < int(p.muscles.size())) {
-    const std::string current = ex.name(s.plot_muscle);
-    if (ImGui::BeginCombo("muscle", current.c_str())) {
-      for (int i = 0; i < ex.size(); ++i)
-        if (ImGui::Selectable(ex.name(i).c_str(), i == s.plot_muscle)) s.plot_muscle = i;
-      ImGui::EndCombo();
-    }
-    const auto& m = p.muscles[size_t(s.plot_muscle)];
-    int id = 0;
-    for (auto [label, r, unit] :
-         {std::tuple{"excitation", &m.excitation, ""}, std::tuple{"activation", &m.activation, ""},
-          std::tuple{"force", &m.force, "N"}, std::tuple{"l_CE", &m.l_ce, "m"}}) {
-      ImGui::PushID(id++);
-      plot(label, *r, unit);
-      ImGui::PopID();
-    }
-  }
-  int id = 100;
-  for (auto [label, r, unit] :
-       {std::tuple{"platform z", &p.platform_z, "mm"}, std::tuple{"COM x", &p.com_x, "m"},
-        std::tuple{"COM y", &p.com_y, "m"}, std::tuple{"COM z", &p.com_z, "m"}}) {
-    ImGui::PushID(id++);
-    plot(label, *r, unit);
+      ImGuiCond_Once);
+  ImGui::SetNextWindowSize(ImVec2(ui.plots_width, ui.plots_height), ImGuiCond_Once);
+  ImGui::Begin("Plots");
+  const ChannelHistory& h = s.history();
+  if (ui.plots.empty()) default_plots(s, ui);
+  if (ImGui::SmallButton("+ plot")) ui.plots.push_back({});
+  ImGui::SameLine();
+  if (ImGui::SmallButton("defaults")) default_plots(s, ui);
+  ImGui::SameLine();
+  ImGui::TextDisabled("last %.0f s", h.time().capacity() * s.plots().interval);
+  const float row = ImGui::GetFrameHeightWithSpacing();
+  const int n = int(ui.plots.size());
+  const float each = std::max(70.0f, (ImGui::GetContentRegionAvail().y - n * row) / std::max(1, n));
+  for (int k = 0; k < n; ++k) {
+    ImGui::PushID(k);
+    channel_picker(h, ui, ui.plots[size_t(k)]);
+    draw_time_plot("plot", traces_of(h, ui.plots[size_t(k)]),
+                   ImVec2(ImGui::GetContentRegionAvail().x, each - 4));
     ImGui::PopID();
   }
   ImGui::End();
+}
+
+/// What the colours of the 3D view mean.
+void legend_section(const ViewState& view) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  auto swatch = [&](render::Rgba c, const char* what) {
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    const float f = ImGui::GetFontSize();
+    dl->AddRectFilled(p, ImVec2(p.x + f, p.y + f),
+                      ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1)));
+    ImGui::Dummy(ImVec2(f, f));
+    ImGui::SameLine();
+    ImGui::TextUnformatted(what);
+  };
+  const render::ColourBy by = view.options.colour_by;
+  // The muscle scale, 0 to 1, as the renderer colours it (render::muscle_colour).
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const float w = 160, hh = ImGui::GetFontSize();
+  for (int i = 0; i < 32; ++i) {
+    const render::Rgba c = render::muscle_colour(i / 31.0, by);
+    dl->AddRectFilled(ImVec2(p.x + w * i / 32, p.y), ImVec2(p.x + w * (i + 1) / 32, p.y + hh),
+                      ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1)));
+  }
+  ImGui::Dummy(ImVec2(w, hh));
+  ImGui::SameLine();
+  ImGui::Text(by == render::ColourBy::force ? "muscle force 0 .. F_max"
+                                            : "muscle activation 0 .. 1");
+  swatch(render::Arrow{}.colour, "ground reaction force (arrow at the centre of pressure)");
+  swatch({1.0f, 0.82f, 0.05f, 1}, "centre of mass (and its drop line)");
+  swatch(render::Box{}.colour, "platform");
 }
 
 }  // namespace
@@ -207,6 +290,7 @@ void draw_panels(Session& s, PanelUi& ui, ViewState& view, const render::Scene& 
   ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(ui.panel_width, float(frame.height)), ImGuiCond_Always);
   ImGui::Begin("vibwalk", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize);
+  ui.open_sections.clear();
   if (!s.errors().empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
     ImGui::TextWrapped("%s", s.errors().c_str());
@@ -214,17 +298,18 @@ void draw_panels(Session& s, PanelUi& ui, ViewState& view, const render::Scene& 
   }
   if (!ui.message.empty()) ImGui::TextWrapped("%s", ui.message.c_str());
   if (s.has_model()) {
-    if (ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen))
-      simulation_section(s, frame);
-    if (ImGui::CollapsingHeader("Muscles", ImGuiTreeNodeFlags_DefaultOpen)) muscles_section(s);
-    if (ImGui::CollapsingHeader("Platform")) platform_section(s, ui);
-    if (ImGui::CollapsingHeader("Model")) model_section(s, ui);
-    if (ImGui::CollapsingHeader("Record")) record_section(s, ui);
-  } else if (ImGui::CollapsingHeader("Model", ImGuiTreeNodeFlags_DefaultOpen)) {
+    // Every section open at start (issue 19): the panel scrolls.
+    if (section(ui, "Simulation")) simulation_section(s, frame);
+    if (section(ui, "Muscles")) muscles_section(s);
+    if (section(ui, "Platform")) platform_section(s, ui);
+    if (section(ui, "Model")) model_section(s, ui);
+    if (section(ui, "Record")) record_section(s, ui);
+  } else if (section(ui, "Model")) {
     ImGui::InputText("file", ui.open_path, sizeof ui.open_path);
     if (ImGui::Button("open")) s.open(ui.open_path);
   }
-  if (ImGui::CollapsingHeader("View")) draw_view_section(view, scene);
+  if (section(ui, "View")) draw_view_section(view, scene);
+  if (section(ui, "Legend")) legend_section(view);
   ImGui::End();
   if (s.has_model()) plots_window(s, ui, frame);
 }

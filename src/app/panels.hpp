@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "session.hpp"
 #include "view_panel.hpp"
@@ -20,7 +21,12 @@ struct PanelUi {
   bool screenshot_requested = false;
   std::string message;  ///< last action's result (screenshot saved, recording written)
   float panel_width = 370;
+  // The Plots window's first size: the width of three 10 s plots that still read, and the
+  // height the screenshot test looks for (it moves and resizes after that).
   float plots_width = 430, plots_height = 360;
+  std::vector<std::vector<std::string>> plots;  ///< channel names per plot (empty: defaults)
+  char plot_filter[64] = {};                    ///< the channel picker's filter
+  std::vector<std::string> open_sections;       ///< sections drawn open in the last frame
 };
 
 struct FrameInfo {

@@ -234,6 +234,8 @@ void Session::start_run(std::shared_ptr<const setup::RunSetup> compiled) {
   plot_every_ = std::max(1L, std::lround(plots_.interval / h));
   plots_.clear();
   plots_.resize(static_cast<int>(setup_->model->muscles.size()));
+  // Every recorded channel for the plots, as many samples as the fixed traces keep.
+  history_.reset(run_->channels().selected(), plots_.platform_z.capacity());
   sample_plots();
 }
 
@@ -402,6 +404,7 @@ void Session::sample_plots() {
   plots_.com_x.push(float(st.com_W.x()));
   plots_.com_y.push(float(st.com_W.y()));
   plots_.com_z.push(float(st.com_W.z()));
+  history_.push(run_->current_row());
 }
 
 void Session::reset() {

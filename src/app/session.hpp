@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "channel_history.hpp"
 #include "channel_recorder.hpp"
 #include "excitation_panel.hpp"
 #include "file_watch.hpp"
@@ -127,6 +128,8 @@ class Session {
 
   // --- plots, recording, dragging, drawing ---
   const PlotTraces& plots() const { return plots_; }
+  /// Every recorded channel's recent samples (the Plots panel picks any of them).
+  const ChannelHistory& history() const { return history_; }
   int plot_muscle = 0;
   bool start_recording(const std::string& dir);
   bool stop_recording();
@@ -166,6 +169,7 @@ class Session {
   SimSettings settings_, applied_settings_;
   StepClock clock_;
   PlotTraces plots_;
+  ChannelHistory history_;
   ChannelRecorder recorder_;
   FileWatch watch_;
   DragSpring drag_;

@@ -2,7 +2,8 @@
 // background (the dark style's WindowBg, 0.06 -> 15/255) fills much of the left panel
 // (x < 370) and, with the plot frames, of the plots panel (bottom right, 430 x 360), the
 // 3D view between them
-// shows the renderer's background and body-coloured pixels (skin 0.80, 0.72, 0.62 lit).
+// shows the renderer's background and body-coloured pixels (skin 0.80, 0.72, 0.62 lit); the
+// plots draw tick marks on their axes.
 // Exit 0 if all hold, 1 with the reason otherwise.
 #include <stb_image.h>
 
@@ -25,8 +26,16 @@ bool panel_bg(const unsigned char* c) {
 bool panel_frame(const unsigned char* c) {
   return std::abs(c[0] - 29) <= 3 && std::abs(c[1] - 47) <= 3 && std::abs(c[2] - 73) <= 3;
 }
+// The time plots' own background (src/app/time_plot.cpp, 18, 18, 24) and their tick marks
+// (kTickColour, 235, 200, 60: a colour nothing else in the window has).
+bool plot_bg(const unsigned char* c) {
+  return std::abs(c[0] - 18) <= 2 && std::abs(c[1] - 18) <= 2 && std::abs(c[2] - 24) <= 2;
+}
+bool tick_colour(const unsigned char* c) {
+  return std::abs(c[0] - 235) <= 6 && std::abs(c[1] - 200) <= 6 && std::abs(c[2] - 60) <= 6;
+}
 bool panel_pixel(const unsigned char* c) {
-  return panel_bg(c) || panel_frame(c);
+  return panel_bg(c) || panel_frame(c) || plot_bg(c);
 }
 bool body_colour(const unsigned char* c) {
   const double r = c[0], g = c[1], b = c[2];
@@ -67,7 +76,13 @@ int main(int argc, char** argv) {
   check(left > 0.3, "left panel: WindowBg fraction", left);
   const double plots =
       fraction(img, img.w - plots_w + 5, img.h - plots_h + 5, img.w - 5, img.h - 5, panel_pixel);
-  check(plots > 0.6, "plots panel: WindowBg + FrameBg fraction", plots);
+  check(plots > 0.6, "plots panel: WindowBg + FrameBg + plot fraction", plots);
+  long ticks = 0;
+  fraction(img, img.w - plots_w + 5, img.h - plots_h + 5, img.w - 5, img.h - 5, tick_colour,
+           &ticks);
+  // Every tick mark is 2 x 6 px (0.5 font heights); more than 50 px means at least five of
+  // them on the three plots (99 seen after 30 frames, 156 after 120).
+  check(ticks > 50, "plots panel: tick-mark pixels", double(ticks));
   const double plots_bg =
       fraction(img, img.w - plots_w + 5, img.h - plots_h + 5, img.w - 5, img.h - 5, panel_bg);
   check(plots_bg > 0.05, "plots panel: WindowBg fraction", plots_bg);

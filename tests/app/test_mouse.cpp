@@ -7,6 +7,7 @@
 #include "camera_input.hpp"
 #include "panels.hpp"
 #include "session.hpp"
+#include "time_plot.hpp"
 
 namespace vibwalk::app {
 namespace {
@@ -81,6 +82,34 @@ TEST_F(MouseTest, PanelsKeepTheMouse) {
   frame(200, 300, true, true);
   EXPECT_EQ(camera_.yaw_deg, 0.0);
   EXPECT_FALSE(drag_.active);
+}
+
+TEST_F(MouseTest, EverySectionIsOpenAtStartAndThePlotsShowChannels) {
+  frame(1000, 100, false, true);
+  EXPECT_EQ(ui_.open_sections, (std::vector<std::string>{"Simulation", "Muscles", "Platform",
+                                                         "Model", "Record", "View", "Legend"}));
+  // The default plots: platform and COM sideways, a muscle's excitation and activation, its
+  // force; every one a channel the history keeps.
+  ASSERT_EQ(ui_.plots.size(), 3u);
+  EXPECT_EQ(ui_.plots[0], (std::vector<std::string>{"platform.z", "com.z"}));
+  for (const auto& plot : ui_.plots)
+    for (const std::string& c : plot) EXPECT_GE(session_.history().index(c), 0) << c;
+  EXPECT_GT(session_.history().time().size(), 0);
+}
+
+void expect_ticks(const std::vector<double>& got, const std::vector<double>& want) {
+  ASSERT_EQ(got.size(), want.size());
+  for (size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], want[i], 1e-12) << i;
+}
+
+TEST(TimePlot, TicksAreOneTwoOrFiveTimesAPowerOfTen) {
+  expect_ticks(nice_ticks(0, 10, 6), {0, 2, 4, 6, 8, 10});
+  expect_ticks(nice_ticks(-4.2, 4.9, 6), {-4, -2, 0, 2, 4});
+  expect_ticks(nice_ticks(0.0494, 0.0506, 4), {0.0495, 0.05, 0.0505});
+  EXPECT_TRUE(nice_ticks(1, 1, 5).empty());
+  EXPECT_EQ(tick_label(0.05, 0.0005), "0.0500");
+  EXPECT_EQ(tick_label(-2, 2), "-2");
+  EXPECT_EQ(tick_label(1.5, 0.5), "1.5");
 }
 
 }  // namespace
