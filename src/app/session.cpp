@@ -10,6 +10,7 @@
 #include "vibwalk/model/loader.hpp"
 #include "vibwalk/model/number_format.hpp"
 #include "vibwalk/render/scene_builder.hpp"
+#include "vibwalk/runner/output_files.hpp"
 #include "vibwalk/setup/file_kind.hpp"
 
 namespace vibwalk::app {
@@ -229,6 +230,8 @@ void Session::start_run(std::shared_ptr<const setup::RunSetup> compiled) {
   plot_every_ = std::max(1L, std::lround(plots_.interval / h));
   plots_.clear();
   plots_.resize(static_cast<int>(setup_->model->muscles.size()));
+  // Every recorded channel for the plots, as many samples as the fixed traces keep.
+  history_.reset(run_->channels().selected(), plots_.platform_z.capacity());
   sample_plots();
 }
 
@@ -398,6 +401,7 @@ void Session::sample_plots() {
   plots_.com_x.push(float(st.com_W.x()));
   plots_.com_y.push(float(st.com_W.y()));
   plots_.com_z.push(float(st.com_W.z()));
+  history_.push(run_->current_row());
 }
 
 void Session::reset() {
@@ -410,7 +414,8 @@ bool Session::start_recording(const std::string& dir) {
   const double h = simulation().substep();
   const long every = std::max(1L, std::lround(1.0 / (settings_.record_rate * h)));
   std::string e;
-  if (!recorder_.start(run_->channels().selected(), dir, every, &e)) {
+  if (!recorder_.start(run_->channels().selected(), dir, every, &e,
+                       runner::storage_name(setup_->scenario.name))) {
     errors_ = e;
     return false;
   }

@@ -22,7 +22,8 @@ def cli(*args, cwd=ROOT):
 
 
 def cli_run(scenario, out, sets=()):
-    args = [scenario, "--out", out]
+    """vibwalk-run without its plots page (Python runs draw none: docs/python.md)."""
+    args = [scenario, "--out", out, "--plots", "none"]
     for s in sets:
         args += ["--set", s]
     return cli(*args)
