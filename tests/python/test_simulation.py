@@ -56,7 +56,7 @@ def test_state_and_channels_in_channel_units():
 
 
 def test_platform_follows_the_scenario():
-    sim = vibwalk.Simulation(DEFAULT, duration=0.2, **{})
+    sim = vibwalk.Simulation(DEFAULT, duration=0.2, **{"platform.ramp": 0})  # no fade-in
     sim.step(125)  # t = 0.125 s: a quarter period of 2 Hz, sin(2 pi 2 t) = 1
     assert sim.platform["platform.z"] == pytest.approx(0.005, abs=1e-12)
     assert sim.platform["platform.z"] == sim.channels()["platform.z"]
