@@ -17,9 +17,17 @@ inline std::string model_path() {
 }
 
 inline std::string temp_dir(const std::string& name) {
-  const std::string dir = std::filesystem::path(::testing::TempDir() + "/vibwalk_runner_" + name)
-                              .lexically_normal()
-                              .string();
+  // Per test as well as per name: ctest runs each test of an executable as its own process,
+  // two at a time, and two tests that used one folder raced (PlatformRampKey's two tests).
+  std::string test = "none";
+  if (const auto* info = ::testing::UnitTest::GetInstance()->current_test_info())
+    test = std::string(info->test_suite_name()) + "." + info->name();
+  for (char& c : test)
+    if (c == '/') c = '_';  // parameterized tests' names
+  const std::string dir =
+      std::filesystem::path(::testing::TempDir() + "/vibwalk_runner_" + name + "_" + test)
+          .lexically_normal()
+          .string();
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

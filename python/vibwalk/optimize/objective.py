@@ -49,6 +49,9 @@ def measure_value(measures: Dict[str, Any], path: str) -> Tuple[Optional[float],
         done.append(part)
     if isinstance(node, dict) and "value" in node:
         node = node["value"]
+    units = measures.get("units")
+    if not unit and isinstance(units, dict) and isinstance(units.get(path.split(".")[0]), str):
+        unit = units[path.split(".")[0]]  # e.g. activation_rms: "-"
     if isinstance(node, bool) or not isinstance(node, (int, float)):
         return None, f"'{path}' is not a number"
     return float(node), unit
