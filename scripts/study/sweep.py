@@ -292,9 +292,24 @@ def collect_sensitivity(out, controller):
 
 if __name__ == "__main__":
     modes = ("cases", "sensitivity", "collect", "collect-sensitivity")
+    if any(a in ("-h", "--help") for a in sys.argv[1:]):
+        print(__doc__)
+        sys.exit(0)
     if len(sys.argv) < 3 or sys.argv[1] not in modes:
         sys.exit(__doc__)
+    if sys.argv[2].startswith("-"):
+        sys.exit(f"sweep.py: error: {sys.argv[1]} needs OUT_DIR first, got '{sys.argv[2]}'")
     args = sys.argv[3:]
+    known = {"cases": {"--substep", "--duration", "--run", "--scenario", "--amplitudes",
+                       "--frequencies", "--max-acc", "--extra", "--plots"},
+             "sensitivity": {"--duration", "--run", "--controller"},
+             "collect": set(), "collect-sensitivity": {"--controller"}}[sys.argv[1]]
+    for k in args[::2]:
+        if k not in known:
+            sys.exit(f"sweep.py: error: {sys.argv[1]}: unknown option '{k}' (known: "
+                     f"{', '.join(sorted(known)) or 'none'})")
+    if len(args) % 2:
+        sys.exit(f"sweep.py: error: {args[-1]} needs a value")
     opt = dict(zip(args[::2], args[1::2]))
     run = opt.get("--run", os.path.join(ROOT, "build", "src", "cli", "vibwalk-run"))
     if sys.argv[1] == "cases":

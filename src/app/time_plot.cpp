@@ -82,12 +82,16 @@ void draw_time_plot(const char* id, const std::vector<TimeTrace>& traces, ImVec2
   const int max_x = std::max(2, int((b.x - a.x) / (4 * font)));
   double sx = 1, sy = 1;
   const auto tx = nice_ticks(t0, t1, max_x, &sx);
+  const char* tl = "t [s]";
+  const float tl_left = b.x - ImGui::CalcTextSize(tl).x;
   for (double t : tx) {
     const float x = X(t);
     dl->AddLine(ImVec2(x, a.y), ImVec2(x, b.y), grid);
     dl->AddLine(ImVec2(x, b.y), ImVec2(x, b.y + 0.5f * font), kTickColour, 2.0f);
     const std::string s = tick_label(t, sx);
     const float w = ImGui::CalcTextSize(s.c_str()).x;
+    // The tick keeps its mark; its number gives way to the axis' name at the right end.
+    if (x + 0.5f * w > tl_left - 0.5f * font) continue;
     dl->AddText(ImVec2(x - 0.5f * w, b.y + 0.3f * font), text, s.c_str());
   }
   const int max_y = std::max(3, int((b.y - a.y) / (1.4f * font)));
@@ -130,8 +134,7 @@ void draw_time_plot(const char* id, const std::vector<TimeTrace>& traces, ImVec2
   dl->AddRect(a, b, IM_COL32(110, 110, 120, 255));
   // Axis names: the units at the top of the value axis, time at the right of the time axis.
   if (!units.empty()) dl->AddText(ImVec2(p0.x + 2, p0.y), text, units.c_str());
-  const char* tl = "t [s]";
-  dl->AddText(ImVec2(b.x - ImGui::CalcTextSize(tl).x, b.y + 0.3f * font), text, tl);
+  dl->AddText(ImVec2(tl_left, b.y + 0.3f * font), text, tl);
 }
 
 }  // namespace vibwalk::app
