@@ -9,6 +9,15 @@ vibwalk.run and vibwalk.describe go through the same compile step as vibwalk-run
 vibwalk.InputError with vibwalk-run's message.
 """
 
+try:
+    from . import _core  # noqa: F401
+except ImportError as e:  # the source folder python/vibwalk, or a build for another Python
+    raise ImportError(
+        f"vibwalk: its extension vibwalk._core cannot be loaded here ({e}). Import the built "
+        "package: PYTHONPATH=build/python /usr/bin/python3 (the build tree), or after "
+        "`cmake --install build`; docs/python.md"
+    ) from e
+
 from ._core import (
     EXIT_BAD_INPUT,
     EXIT_DIVERGED,
