@@ -7,6 +7,7 @@
 #include "vibwalk/model/kinematics.hpp"
 #include "vibwalk/model/loader.hpp"
 #include "vibwalk/render/offscreen.hpp"
+#include "vibwalk/render/overlay.hpp"
 #include "vibwalk/render/scene_builder.hpp"
 
 namespace {
@@ -76,6 +77,48 @@ void BM_WritePng(benchmark::State& state) {
   std::filesystem::remove(path);
 }
 BENCHMARK(BM_WritePng)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_FrameStamp(benchmark::State& state) {
+  render::Image img;
+  img.width = 1280;
+  img.height = 720;
+  img.rgba.assign(std::size_t(1280) * 720 * 4, 128);
+  render::FrameStamp s;
+  s.time = 12.345;
+  s.platform_z = -0.0049;
+  s.bar_range = 0.005;
+  for (auto _ : state) {
+    render::draw_frame_stamp(img, s);
+    benchmark::DoNotOptimize(img.rgba.data());
+  }
+}
+BENCHMARK(BM_FrameStamp)->Unit(benchmark::kMicrosecond);
+
+// One video frame as vibwalk-run makes it: render (4x multisampling) and read back, stamp,
+// encode and write the PNG.
+void BM_VideoFrame(benchmark::State& state) {
+  std::string error;
+  auto r = render::OffscreenRenderer::create(1280, 720, 4, &error);
+  if (!r) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  const render::Scene scene = default_scene();
+  const render::Camera cam =
+      render::framing_camera(render::CameraPreset::front, scene, 1280.0 / 720);
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "vibwalk_render_bench_frame.png").string();
+  render::FrameStamp s;
+  s.bar_range = 0.005;
+  for (auto _ : state) {
+    render::Image img = r->render(scene, cam);
+    s.time += 1.0 / 30;
+    render::draw_frame_stamp(img, s);
+    benchmark::DoNotOptimize(render::write_png(path, img));
+  }
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_VideoFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

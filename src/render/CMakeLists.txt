@@ -23,6 +23,7 @@ add_library(vibwalk_render STATIC
   renderer.cpp
   image.cpp
   frame_writer.cpp
+  overlay.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp"
 )
 target_include_directories(vibwalk_render PUBLIC "${PROJECT_SOURCE_DIR}/include"

@@ -5,6 +5,7 @@ vibwalk_add_test(render_unit_tests
   test_camera.cpp
   test_meshes.cpp
   test_frame_writer.cpp
+  test_overlay.cpp
 )
 target_include_directories(render_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/src/render")
 target_link_libraries(render_unit_tests PRIVATE vibwalk_render vibwalk_model)
