@@ -86,12 +86,20 @@ int run_command(int argc, char** argv, int first) {
         request.plots = runner::PlotFormat::none;
       else
         return usage_error("--plots must be png, svg or none, got '" + v + "'");
+    } else if (a == "--camera" && has_value) {
+      const std::string v = argv[++i];
+      if (const auto c = runner::frame_camera_from_string(v))
+        request.camera = *c;
+      else
+        return usage_error("--camera must be front, side, top or follow, got '" + v + "'");
+    } else if (a == "--snapshot-stamp") {
+      request.stamp_snapshots = true;
     } else if (a == "--stop-after" && has_value) {
       if (!parse_seconds(argv[++i], stop_at) || stop_at < 0)
         return usage_error("--stop-after needs a time >= 0 [s], got '" + std::string(argv[i]) +
                            "'");
     } else if (a == "--out" || a == "--set" || a == "--snapshot" || a == "--video" ||
-               a == "--stop-after" || a == "--csv-units" || a == "--plots") {
+               a == "--stop-after" || a == "--csv-units" || a == "--plots" || a == "--camera") {
       return usage_error(a + " needs a value");
     } else {
       return usage_error("unknown argument '" + a + "'");

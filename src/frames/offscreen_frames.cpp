@@ -1,5 +1,7 @@
 #include "vibwalk/frames/offscreen_frames.hpp"
 
+#include <cmath>
+
 #include "vibwalk/render/scene_builder.hpp"
 
 namespace vibwalk::frames {
@@ -21,6 +23,35 @@ render::Scene frame_scene(const runner::FrameContext& frame) {
   return render::build_scene(frame.model, poses, st);
 }
 
+render::Camera frame_camera(runner::FrameCamera camera, const render::Scene& scene, double aspect) {
+  switch (camera) {
+    case runner::FrameCamera::front:
+      return render::framing_camera(render::CameraPreset::front, scene, aspect);
+    case runner::FrameCamera::side:
+      return render::framing_camera(render::CameraPreset::side, scene, aspect);
+    case runner::FrameCamera::top:
+      return render::framing_camera(render::CameraPreset::top, scene, aspect);
+    case runner::FrameCamera::follow:
+      break;
+  }
+  // The framing distance fits the body's bounding sphere, so it holds for any direction.
+  render::Camera c = render::framing_camera(render::CameraPreset::front, scene, aspect);
+  c.yaw_deg = kFollowYawDeg;
+  c.pitch_deg = kFollowPitchDeg;
+  return c;
+}
+
+render::FrameStamp frame_stamp(const runner::FrameContext& frame, const render::Camera& camera) {
+  render::FrameStamp s;
+  s.time = frame.state.time;
+  s.platform_z = frame.state.platform.z;
+  s.bar_range = render::bar_range(frame.platform_peak);
+  // The image's right is the view's first row; +Z along it grows the bar to the right.
+  const double right_z = static_cast<double>(camera.view()(0, 2));
+  s.bar_direction = right_z < -1e-6 ? -1 : 1;
+  return s;
+}
+
 bool OffscreenFrames::ensure_context(std::string* error) {
   if (renderer_) return true;
   std::string why;
@@ -33,26 +64,39 @@ bool OffscreenFrames::snapshot(const runner::FrameContext& frame, const std::str
                                std::string* error) {
   if (!ensure_context(error)) return false;
   const render::Scene scene = frame_scene(frame);
-  const auto camera = render::framing_camera(render::CameraPreset::front, scene,
-                                             static_cast<double>(width_) / height_);
-  return renderer_->render_png(scene, camera, png_path, {}, error);
+  const auto camera = frame_camera(frame.camera, scene, static_cast<double>(width_) / height_);
+  // Unstamped snapshots go straight to the PNG, as before --camera and the stamp came.
+  if (!frame.stamp) return renderer_->render_png(scene, camera, png_path, {}, error);
+  render::Image image = renderer_->render(scene, camera);
+  render::draw_frame_stamp(image, frame_stamp(frame, camera));
+  return render::write_png(png_path, image, error);
 }
 
 bool OffscreenFrames::begin_video(const std::string& frames_dir, double fps, std::string* error) {
   if (!ensure_context(error)) return false;
   writer_ = std::make_unique<render::FrameSequenceWriter>(frames_dir, fps);
   video_camera_.reset();
+  fps_ = fps;
   return true;
 }
 
 bool OffscreenFrames::video_frame(const runner::FrameContext& frame, std::string* error) {
   if (!writer_ || !ensure_context(error)) return false;
   const render::Scene scene = frame_scene(frame);
-  // One camera for the whole video, framed on the first frame, so the view does not swim.
-  if (!video_camera_)
-    video_camera_ = render::framing_camera(render::CameraPreset::front, scene,
-                                           static_cast<double>(width_) / height_);
-  return writer_->add(renderer_->render(scene, *video_camera_), error);
+  // One camera for the whole video, framed on the first frame, so the view does not swim;
+  // follow keeps that framing and moves its target with the smoothed centre of mass.
+  const Eigen::Vector3d& com = frame.state.com_W;
+  if (!video_camera_) {
+    video_camera_ = frame_camera(frame.camera, scene, static_cast<double>(width_) / height_);
+    follow_com_ = com;
+    follow_offset_ = video_camera_->target - com;
+  } else if (frame.camera == runner::FrameCamera::follow && com.allFinite()) {
+    follow_com_ += (1.0 - std::exp(-1.0 / (fps_ * kFollowTauSeconds))) * (com - follow_com_);
+    video_camera_->target = follow_com_ + follow_offset_;
+  }
+  render::Image image = renderer_->render(scene, *video_camera_);
+  if (frame.stamp) render::draw_frame_stamp(image, frame_stamp(frame, *video_camera_));
+  return writer_->add(image, error);
 }
 
 std::string OffscreenFrames::end_video(const std::string& mp4_path, bool* written) {

@@ -39,7 +39,41 @@ const char* to_string(RunEnd e) {
   return "?";
 }
 
+const char* to_string(FrameCamera c) {
+  switch (c) {
+    case FrameCamera::front:
+      return "front";
+    case FrameCamera::side:
+      return "side";
+    case FrameCamera::top:
+      return "top";
+    case FrameCamera::follow:
+      return "follow";
+  }
+  return "front";
+}
+
+std::optional<FrameCamera> frame_camera_from_string(const std::string& s) {
+  for (FrameCamera c :
+       {FrameCamera::front, FrameCamera::side, FrameCamera::top, FrameCamera::follow})
+    if (s == to_string(c)) return c;
+  return std::nullopt;
+}
+
 namespace {
+
+/// The largest |z| of the platform's prescribed motion over the run (at most 20001 samples
+/// of the substep grid): the scale of the frames' platform bar.
+double platform_peak(const setup::RunSetup& setup) {
+  const long n = std::min<long>(setup.total_steps, 20000);
+  double peak = 0;
+  for (long i = 0; i <= n; ++i) {
+    const double t = n > 0 ? setup.duration() * static_cast<double>(i) / n : 0.0;
+    const double z = setup.options.platform_motion.at(t).z;
+    if (std::isfinite(z)) peak = std::max(peak, std::fabs(z));
+  }
+  return peak;
+}
 
 /// Writes every recorded sample to the channel files.
 class FileWriter : public SampleObserver {
@@ -161,8 +195,11 @@ RunResult execute_run(std::shared_ptr<const setup::RunSetup> setup, const RunReq
       video = false;
     }
   }
+  const double peak = (!snaps.empty() || video) ? platform_peak(*setup) : 0.0;
   auto frames_due = [&](long step) {
-    const FrameContext ctx{sim->model(), sim->state(), muscles.records()};
+    FrameContext ctx{
+        sim->model(), sim->state(), muscles.records(), request.camera, request.stamp_snapshots,
+        peak};
     while (next_snap < snaps.size() && snaps[next_snap].first <= step) {
       const std::string name = setup::snapshot_name(snaps[next_snap].second);
       if (!renderer_failed) {
@@ -175,6 +212,7 @@ RunResult execute_run(std::shared_ptr<const setup::RunSetup> setup, const RunReq
       }
       ++next_snap;
     }
+    ctx.stamp = true;  // video frames always carry the stamp
     if (video && !renderer_failed) {
       const double per_frame = 1.0 / (request.video_fps * h);
       // Bounded: at most one frame per substep (check_video_fps), and the stop flag.

@@ -22,3 +22,9 @@ target_link_libraries(runner_plot_tests PRIVATE vibwalk_runner nlohmann_json::nl
   PkgConfig::STB)
 target_compile_definitions(runner_plot_tests PRIVATE VIBWALK_RUN="$<TARGET_FILE:vibwalk-run>")
 add_dependencies(runner_plot_tests vibwalk-run)
+
+# --camera and the frames' stamp (issue 19): the PNGs are read back (vibwalk_render has no GL).
+vibwalk_add_test(runner_camera_tests test_cli_camera.cpp)
+target_link_libraries(runner_camera_tests PRIVATE vibwalk_render)
+target_compile_definitions(runner_camera_tests PRIVATE VIBWALK_RUN="$<TARGET_FILE:vibwalk-run>")
+add_dependencies(runner_camera_tests vibwalk-run)

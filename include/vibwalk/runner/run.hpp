@@ -30,6 +30,13 @@ constexpr int kExitDiverged = 3;       ///< stopped by the divergence guard
 constexpr int kExitFell = 4;           ///< the body fell (fall.stop, the default)
 constexpr int kExitInterrupted = 130;  ///< SIGINT (128 + 2); SIGTERM gives 143
 
+/// The camera of snapshots and video frames (--camera). front, side and top are framed on
+/// the body (a video: on its first frame, then fixed); follow is a three-quarter view whose
+/// target tracks the centre of mass, smoothed (docs/cli.md "Video frames").
+enum class FrameCamera { front, side, top, follow };
+const char* to_string(FrameCamera c);
+std::optional<FrameCamera> frame_camera_from_string(const std::string& s);
+
 struct RunRequest {
   std::string scenario_path;
   /// Empty: nothing is written (Python's `out=None`); the summary is only returned
@@ -42,6 +49,10 @@ struct RunRequest {
   /// DIR/plots.png or .svg (gnuplot). Off unless asked for: vibwalk-run asks for png by
   /// default; Python runs and optimizer evaluations, which come here too, do not pay for it.
   PlotFormat plots = PlotFormat::none;
+  FrameCamera camera = FrameCamera::front;  ///< --camera (snapshots and video frames)
+  /// --snapshot-stamp: the time stamp and platform bar on snapshots too (video frames always
+  /// have them); off by default, so that snapshots stay as they were.
+  bool stamp_snapshots = false;
 };
 
 /// What a frame shows (for snapshots and video frames).
@@ -49,6 +60,9 @@ struct FrameContext {
   const Model& model;
   const BodyState& state;
   const std::vector<MuscleRecord>& muscles;
+  FrameCamera camera = FrameCamera::front;
+  bool stamp = false;        ///< draw the time stamp and the platform bar
+  double platform_peak = 0;  ///< [m] the largest |platform z| of the run (the bar's scale)
 };
 
 /// Draws frames. The runner library knows no GL; vibwalk-run gives an OSMesa one.
