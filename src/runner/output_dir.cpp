@@ -70,7 +70,8 @@ bool OutputLock::acquire(const std::string& dir, std::string* error) {
 bool is_vibwalk_output(const std::string& name) {
   return starts_with(name, "channels.") || name == "summary.json" ||
          (starts_with(name, "snapshot_") && ends_with(name, ".png")) || name == "frames" ||
-         name == "video.mp4" || starts_with(name, "plots.") || ends_with(name, ".part");
+         name == "video.mp4" || starts_with(name, ".video.mp4.") || starts_with(name, "plots.") ||
+         ends_with(name, ".part");
 }
 
 bool remove_previous_outputs(const std::string& dir, std::vector<std::string>* removed,
@@ -82,8 +83,9 @@ bool remove_previous_outputs(const std::string& dir, std::vector<std::string>* r
     if (!is_vibwalk_output(name)) continue;
     const fs::file_status st = it->symlink_status(ec);
     if (ec) break;
-    // Folders only for frames/ (its frame PNGs); a symlink is removed, never followed.
-    if (fs::is_directory(st) && name != "frames") continue;
+    // Folders only for frames/ (its frame PNGs) and ffmpeg's private .video.mp4.XXXXXX/
+    // a killed run left; a symlink is removed, never followed.
+    if (fs::is_directory(st) && name != "frames" && !starts_with(name, ".video.mp4.")) continue;
     names.push_back(name);
   }
   if (ec) {

@@ -110,7 +110,8 @@ void write_fake_ffmpeg(const fs::path& bin, int exit_code) {
   ASSERT_NE(f, nullptr);
   std::fprintf(f,
                "#!/bin/sh\necho \"$@\" > \"$(dirname \"$0\")/args.txt\"\n"
-               "for last; do :; done\necho video > \"$last\"\nexit %d\n",
+               "for last; do :; done\nstat -c %%a \"$(dirname \"$last\")\" > "
+               "\"$(dirname \"$0\")/mode.txt\"\necho video > \"$last\"\nexit %d\n",
                exit_code);
   std::fclose(f);
   fs::permissions(script, fs::perms::owner_all);
@@ -136,7 +137,49 @@ TEST(FrameSequence, EncodesWithFfmpegFromThePathAndRenamesThePart) {
   EXPECT_NE(line.find("-framerate 25 -i " + (dir / "frames" / "frame_%06d.png").string()),
             std::string::npos)
       << line;
-  EXPECT_NE(line.find("-f mp4 " + mp4 + ".part"), std::string::npos) << line;
+  // ffmpeg writes into a private folder beside the MP4, which is gone afterwards.
+  const std::string scratch = (dir / ".video.mp4.").string();
+  const std::size_t at = line.find("-f mp4 " + scratch);
+  ASSERT_NE(at, std::string::npos) << line;
+  EXPECT_EQ(line.substr(at + 7 + scratch.size() + 6), "/video.mp4") << line;
+  std::ifstream mode(bin / "mode.txt");
+  std::string m;
+  std::getline(mode, m);
+  EXPECT_EQ(m, "700");
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_NE(e.path().filename().string().rfind(".video.mp4.", 0), 0u) << e.path();
+  fs::remove_all(dir);
+}
+
+// Issue 20: ffmpeg opens its output without O_NOFOLLOW. Symlinks planted at video.mp4.part
+// (the old scratch name) and at video.mp4 are never written through: the victims keep
+// their bytes, video.mp4 becomes a regular file.
+TEST(FrameSequence, PlantedSymlinksAreNotWrittenThrough) {
+  const fs::path dir = fresh_dir("ffmpeg_symlink");
+  FrameSequenceWriter w((dir / "frames").string(), 25.0);
+  ASSERT_TRUE(w.add(test_image(8, 6, 1)));
+  write_fake_ffmpeg(dir / "bin", 0);
+  const std::string search = (dir / "bin").string();
+  const fs::path victim_part = dir / "victim_part.txt", victim = dir / "victim.txt";
+  for (const fs::path& v : {victim_part, victim}) {
+    std::ofstream(v) << "keep me\n";
+  }
+  const std::string mp4 = (dir / "video.mp4").string();
+  fs::create_symlink(victim_part, mp4 + ".part");
+  fs::create_symlink(victim, mp4);
+  const VideoResult v = w.encode_mp4(mp4, &search);
+  EXPECT_TRUE(v.written) << v.message;
+  for (const fs::path& p : {victim_part, victim}) {
+    std::ifstream in(p);
+    std::string text;
+    std::getline(in, text);
+    EXPECT_EQ(text, "keep me") << p;
+  }
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(mp4)));
+  std::ifstream in(mp4);
+  std::string text;
+  std::getline(in, text);
+  EXPECT_EQ(text, "video");
   fs::remove_all(dir);
 }
 
@@ -152,6 +195,8 @@ TEST(FrameSequence, FailingFfmpegLeavesNoVideo) {
   EXPECT_EQ(v.message, "ffmpeg failed (exit status 3)");
   EXPECT_FALSE(fs::exists(mp4));
   EXPECT_FALSE(fs::exists(mp4 + ".part"));
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_NE(e.path().filename().string().rfind(".video.mp4.", 0), 0u) << e.path();
   FrameSequenceWriter empty((dir / "none").string());
   EXPECT_EQ(empty.encode_mp4(mp4, &search).message, "no frames to encode");
   fs::remove_all(dir);

@@ -60,23 +60,26 @@ TEST(OutputDir, APlantedLockSymlinkIsNotFollowed) {
 TEST(OutputDir, OnlyVibwalksOwnNamesAreRemoved) {
   for (const char* ours : {"channels.csv", "channels.sto", "channels.sto.rows.part", "summary.json",
                            "snapshot_0.500.png", "frames", "video.mp4", "plots.png", "plots.html",
-                           "summary.json.part"})
+                           "summary.json.part", ".video.mp4.a1B2c3"})
     EXPECT_TRUE(is_vibwalk_output(ours)) << ours;
   for (const char* theirs :
        {"channels", "channels_old.csv", "summary.json.bak", "snapshot_1.jpg", "frames2",
-        "video.mp4.bak", "plots", "notes.txt", ".vibwalk.lock", "model.xml", "s.xml"})
+        "video.mp4.bak", "plots", "notes.txt", ".vibwalk.lock", "model.xml", "s.xml", ".video"})
     EXPECT_FALSE(is_vibwalk_output(theirs)) << theirs;
   const std::string dir = test::temp_dir("clean");
   for (const char* f : {"channels.csv", "summary.json", "snapshot_0.500.png", "notes.txt", "s.xml",
                         "video.mp4.part"})
     test::write_file(dir + "/" + f, "x");
   fs::create_directories(dir + "/frames/sub");
+  fs::create_directories(dir + "/.video.mp4.a1B2c3");  // ffmpeg's folder of a killed run
+  test::write_file(dir + "/.video.mp4.a1B2c3/video.mp4", "x");
   fs::create_directories(dir + "/plots.d");  // a folder under a file name: kept
   std::vector<std::string> removed;
   std::string error;
   ASSERT_TRUE(remove_previous_outputs(dir, &removed, &error)) << error;
-  EXPECT_EQ(removed, (std::vector<std::string>{"channels.csv", "frames", "snapshot_0.500.png",
-                                               "summary.json", "video.mp4.part"}));
+  EXPECT_EQ(removed,
+            (std::vector<std::string>{".video.mp4.a1B2c3", "channels.csv", "frames",
+                                      "snapshot_0.500.png", "summary.json", "video.mp4.part"}));
   std::vector<std::string> left;
   for (const auto& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
   std::sort(left.begin(), left.end());

@@ -23,8 +23,10 @@ class FrameSequenceWriter {
   int frame_count() const { return count_; }
   const std::string& folder() const { return folder_; }
   std::string frame_path(int index) const;
-  /// Encodes the frames into `mp4_path` (via `mp4_path`.part) with ffmpeg if ffmpeg is
-  /// found in `search_path` (a PATH-like list; default: the environment's PATH).
+  /// Encodes the frames into `mp4_path` with ffmpeg if ffmpeg is found in `search_path` (a
+  /// PATH-like list; default: the environment's PATH). ffmpeg writes into a private folder
+  /// `.NAME.XXXXXX` (mkdtemp, 0700) beside `mp4_path`, never through a planted symlink;
+  /// the file is renamed into place and the folder removed.
   VideoResult encode_mp4(const std::string& mp4_path,
                          const std::string* search_path = nullptr) const;
 

@@ -27,7 +27,8 @@ class OutputLock {
 };
 
 /// True for a name vibwalk-run writes into an output folder: channels.*, summary.json,
-/// snapshot_*.png, frames, video.mp4, plots.*, *.part.
+/// snapshot_*.png, frames, video.mp4, .video.mp4.* (ffmpeg's private folder), plots.*,
+/// *.part.
 bool is_vibwalk_output(const std::string& name);
 
 /// Removes the entries of DIR (not below it) that is_vibwalk_output() names: files and
