@@ -139,3 +139,27 @@ TEST(Camera, VideoFramesCarryTheStampEveryCameraWrites) {
     EXPECT_GT(in, 50) << cam;
   }
 }
+
+// Issue 20, end to end: a video.mp4.part symlink planted in DIR never gets written through
+// (ffmpeg, here a stand-in on the PATH that writes its last argument as ffmpeg does,
+// encodes into a private mkdtemp folder); video.mp4 is a regular file, no folder is left.
+TEST(Camera, AStandInFfmpegNeverWritesThroughAPlantedPart) {
+  const std::string dir = vibwalk::test::temp_dir("camera_ffmpeg");
+  const std::string bin = dir + "/bin", out = dir + "/out";
+  fs::create_directories(bin);
+  fs::create_directories(out);
+  vibwalk::test::write_file(bin + "/ffmpeg",
+                            "#!/bin/sh\nfor last; do :; done\necho mp4 > \"$last\"\n");
+  fs::permissions(bin + "/ffmpeg", fs::perms::owner_all);
+  vibwalk::test::write_file(dir + "/victim", "keep me\n");
+  fs::create_symlink(dir + "/victim", out + "/video.mp4.part");
+  const CliResult r =
+      run_cli(short_run() + " --video 20 --out " + out, "PATH=" + bin + ":/usr/bin:/bin ");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(vibwalk::test::slurp(dir + "/victim"), "keep me\n");
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(out + "/video.mp4")));
+  EXPECT_EQ(vibwalk::test::slurp(out + "/video.mp4"), "mp4\n");
+  EXPECT_FALSE(fs::exists(fs::symlink_status(out + "/video.mp4.part")));
+  for (const auto& e : fs::directory_iterator(out))
+    EXPECT_NE(e.path().filename().string().rfind(".video.mp4.", 0), 0u) << e.path();
+}
