@@ -1,5 +1,5 @@
 // Issue 18: the exact-damping law decays a lone inertia exactly as the continuous damper, and
-// the PD gains follow the subject by geometric similarity (pd_subject_scaling.hpp).
+// the PD and reflex gains follow the subject by geometric similarity (pd_subject_scaling.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +7,7 @@
 #include "control_fixture.hpp"
 #include "vibwalk/sim/control/pd_posture.hpp"
 #include "vibwalk/sim/control/pd_subject_scaling.hpp"
+#include "vibwalk/sim/control/reflex.hpp"
 
 namespace vibwalk {
 namespace {
@@ -80,6 +81,59 @@ TEST(PdSubjectScaling, TheControllerScalesItsGainsOnlyWhenAsked) {
   EXPECT_DOUBLE_EQ(abd.kd, 100);
   EXPECT_DOUBLE_EQ(on.params().balance.kp_x, 1000);
   EXPECT_DOUBLE_EQ(on.params().balance.kd_z, 100);
+}
+
+TEST(ReflexSubjectScaling, FactorsAreOneForTheReferenceAndFollowTheRulesPowers) {
+  const ReflexGainFactors one = reflex_gain_factors(73, 1.741, 73, 1.741);
+  // Exactly 1 (not nearly): the default subject's runs stay byte-identical.
+  for (double x :
+       {one.excitation, one.force, one.position, one.rate, one.com_offset, one.com_velocity})
+    EXPECT_EQ(x, 1.0);
+  // mu = 8, eta = 4: rho = mu^(1/3) = 2, the time scale eta^0.5 = 2.
+  const ReflexGainFactors f = reflex_gain_factors(8 * 73, 4 * 1.741, 73, 1.741);
+  EXPECT_DOUBLE_EQ(f.excitation, 2);    // rho
+  EXPECT_DOUBLE_EQ(f.force, 1);         // 1
+  EXPECT_DOUBLE_EQ(f.position, 2);      // rho
+  EXPECT_DOUBLE_EQ(f.rate, 4);          // rho eta^0.5
+  EXPECT_DOUBLE_EQ(f.com_offset, 0.5);  // rho / eta
+  EXPECT_DOUBLE_EQ(f.com_velocity, 1);  // rho eta^-0.5
+  // The issue's small corner, 1.45 m and BMI 18, in closed form.
+  const double mu = 18 * 1.45 * 1.45 / 73, eta = 1.45 / 1.741;
+  const ReflexGainFactors s = reflex_gain_factors(18 * 1.45 * 1.45, 1.45, 73, 1.741);
+  EXPECT_DOUBLE_EQ(s.excitation, std::pow(mu, 1.0 / 3));
+  EXPECT_DOUBLE_EQ(s.rate, std::pow(mu, 1.0 / 3) * std::pow(eta, 0.5));
+  EXPECT_DOUBLE_EQ(s.com_offset, std::pow(mu, 1.0 / 3) / eta);
+  EXPECT_DOUBLE_EQ(s.com_velocity, std::pow(mu, 1.0 / 3) * std::pow(eta, -0.5));
+}
+
+TEST(ReflexSubjectScaling, TheLawScalesItsGainsOnlyWhenAsked) {
+  Model m = test::deleva();
+  m.subject.mass = 8 * 73.0;     // rho = 2
+  m.subject.height = 4 * 1.741;  // eta = 4
+  ReflexParams p = reflex_default_params();
+  const ReflexParams off = reflex_scaled_to_subject(p, m.subject);
+  EXPECT_DOUBLE_EQ(off.muscles.at("TA").length_gain, 1.1);
+  EXPECT_DOUBLE_EQ(off.balance_kp, 10);
+  p.pd.scale_with_subject = true;
+  const ReflexParams on = reflex_scaled_to_subject(p, m.subject);
+  EXPECT_DOUBLE_EQ(on.muscles.at("SOL").prestim, 0.02);
+  EXPECT_DOUBLE_EQ(on.muscles.at("VAS").force_gain, 1.15);
+  EXPECT_DOUBLE_EQ(on.muscles.at("TA").length_gain, 2.2);
+  EXPECT_DOUBLE_EQ(on.muscles.at("TA").length_offset, 0.71);
+  EXPECT_DOUBLE_EQ(on.muscles.at("GLU").velocity_gain, 2.0);
+  EXPECT_DOUBLE_EQ(on.sol_ta_gain, 0.3);
+  EXPECT_DOUBLE_EQ(on.lean_kp, 3.82);
+  EXPECT_DOUBLE_EQ(on.lean_kd, 0.8);
+  EXPECT_DOUBLE_EQ(on.balance_kp, 5);
+  EXPECT_DOUBLE_EQ(on.balance_kd, 3);
+  EXPECT_DOUBLE_EQ(on.balance_inhibition, 1);
+  EXPECT_DOUBLE_EQ(on.muscles.at("SOL").delay, 0.02);  // delays are not scaled
+  // The PD part is the PdPostureController's to scale: left as it was.
+  EXPECT_TRUE(on.pd.scale_with_subject);
+  EXPECT_DOUBLE_EQ(on.pd.kind_gains.at("knee").kp, p.pd.kind_gains.at("knee").kp);
+  // And the law the ReflexController builds uses them.
+  const ReflexLaw law(m, p);
+  EXPECT_DOUBLE_EQ(law.params().balance_kp, 5);
 }
 
 }  // namespace

@@ -37,8 +37,7 @@ RunResult stand(const Case& c, const std::string& name, const std::vector<std::s
 }  // namespace
 
 TEST(RescaledStanding, CornersOfTheRangeStandTwoSeconds) {
-  // The muscle scenarios only at the tall, heavy corner: small, light subjects fall there
-  // after 7-13 s (the reflex gains do not follow the subject; docs/posture-control.md).
+  // The muscle scenarios' small, light corner: TheSmallLightCornerStandsInTheMuscleScenarios.
   const Case cases[] = {{"standing.xml", 1.45, 18},
                         {"standing.xml", 2.05, 35},
                         {"standing_hab_had.xml", 2.05, 35},
@@ -49,6 +48,23 @@ TEST(RescaledStanding, CornersOfTheRangeStandTwoSeconds) {
     EXPECT_EQ(r.exit_code, kExitOk)
         << c.scenario << " " << c.height << " m, BMI " << c.bmi << ": " << r.message;
     EXPECT_EQ(r.end, RunEnd::finished) << c.scenario;
+  }
+}
+
+TEST(RescaledStanding, TheSmallLightCornerStandsInTheMuscleScenarios) {
+  // 1.45 m, BMI 18 (37.8 kg) with the reflex gains following the subject
+  // (reflex_gain_factors): before they did (commit 2ff9c2d) this subject fell at 7.82 s in
+  // standing_reflex.xml and at 2.55 s in standing_hab_had.xml; each run goes past that time.
+  const struct {
+    Case c;
+    const char* duration;
+  } cases[] = {{{"standing_reflex.xml", 1.45, 18}, "duration=9"},
+               {{"standing_hab_had.xml", 1.45, 18}, "duration=4"}};
+  int i = 0;
+  for (const auto& k : cases) {
+    const RunResult r = stand(k.c, "rescaled_small_" + std::to_string(i++), {k.duration});
+    EXPECT_EQ(r.exit_code, kExitOk) << k.c.scenario << ": " << r.message;
+    EXPECT_EQ(r.end, RunEnd::finished) << k.c.scenario;
   }
 }
 

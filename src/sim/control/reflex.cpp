@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "vibwalk/model/number_format.hpp"
+#include "vibwalk/sim/control/pd_subject_scaling.hpp"
 #include "vibwalk/sim/muscle_set.hpp"
 
 namespace vibwalk {
@@ -93,7 +94,10 @@ JointAngles reflex_initial_angles(const Model& model, const ReflexParams& params
   return q;
 }
 
-ReflexLaw::ReflexLaw(const Model& model, ReflexParams params) : params_(std::move(params)) {
+// The gains follow the subject with the PD's (controller.gain_scaling="subject"):
+// pd_subject_scaling.hpp gives the rule and its reasons.
+ReflexLaw::ReflexLaw(const Model& model, ReflexParams params)
+    : params_(reflex_scaled_to_subject(std::move(params), model.subject)) {
   const size_t n = model.muscles.size();
   type_.resize(n);
   side_.resize(n);

@@ -124,7 +124,9 @@ class ReflexLaw {
   /// in [0, 1] (got 2)"), a negative or
   /// non-finite velocity gain ("reflex: velocity_gain of SOL must be finite and >= 0 (got
   /// -1)") or a balance_inhibition outside [0, 1] ("reflex: balance_inhibition must be in
-  /// [0, 1] (got 1.5)").
+  /// [0, 1] (got 1.5)"). With params.pd.scale_with_subject the gains are first scaled to
+  /// the model's subject (reflex_scaled_to_subject, pd_subject_scaling.hpp); params() are
+  /// the scaled ones.
   ReflexLaw(const Model& model, ReflexParams params);
   const std::vector<double>& step(const ReflexInputs& in, double h);
   void reset();
