@@ -70,15 +70,15 @@
   <platform motion="still"/>
   <record rate="100" channels="*"/>
   <snapshots times="0 30"/>
-  <!-- Written by vibwalk.optimize from /work/wt-int/models/optimizations/reflex_small_subject.xml: the best of 121 evaluations (15 generations), cost 2.208672796058404. The sets below: the optimization's fixed sets, the evaluation's duration, the best parameters. -->
+  <!-- Written by vibwalk.optimize from /work/wt-int/models/optimizations/reflex_small_subject.xml: the best of 121 evaluations (15 generations), cost 1.9316775676989404. The sets below: the optimization's fixed sets, the evaluation's duration, the best parameters. -->
   <set key="subject.height" value="1.45"/>
   <set key="subject.mass" value="37.8"/>
   <set key="snapshots.times" value=""/>
   <set key="duration" value="10.0"/>
-  <set key="controller.reflex.SOL.force_gain" value="0.5838841462032438"/>
-  <set key="controller.reflex.GAS.force_gain" value="0.24706968045079092"/>
-  <set key="controller.reflex.VAS.force_gain" value="0.4276853669693329"/>
-  <set key="controller.reflex.TA.length_gain" value="0.19164088813093516"/>
-  <set key="controller.reflex.com_balance.kp" value="8.75990497316261"/>
-  <set key="controller.reflex.com_balance.kd" value="4.951449749247128"/>
+  <set key="controller.reflex.SOL.force_gain" value="0.5749561148444217"/>
+  <set key="controller.reflex.GAS.force_gain" value="0.5653737693568179"/>
+  <set key="controller.reflex.VAS.force_gain" value="0.45645570282568704"/>
+  <set key="controller.reflex.TA.length_gain" value="0.6879262882592034"/>
+  <set key="controller.reflex.com_balance.kp" value="15.916216750378503"/>
+  <set key="controller.reflex.com_balance.kd" value="4.15493999013203"/>
 </vibwalk_scenario>

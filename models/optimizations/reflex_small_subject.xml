@@ -1,10 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Re-tune the reflex standing controller (standing_reflex.xml) for a small, light
-     subject: 1.45 m, 37.8 kg (BMI 18). With the default subject's reflex gains this subject
-     falls at 6.87 s on a still platform (COM below 70% of its height; docs/optimization.md):
-     the reflex gains do not scale with the subject (docs/posture-control.md "Gains and the
-     subject"). Six gains of the sagittal loops are tuned over 10 s runs. The tuned gains are
-     then checked on a 30 s run, three times the evaluation (docs/optimization.md). -->
+     subject: 1.45 m, 37.8 kg (BMI 18). The scenario scales its reflex gains to the subject
+     (gain_scaling="subject", docs/posture-control.md "The reflex gains and the subject"); the
+     values below are the gains before that scaling, as in the scenario file. Six gains of the
+     sagittal loops are tuned over 10 s runs, from the scenario's own values; the tuned gains
+     are then checked on 30 s runs, three times the evaluation (docs/optimization.md). -->
 <vibwalk_optimization name="reflex_small_subject" version="1">
   <scenario file="../scenarios/standing_reflex.xml" duration="10"/>
   <set key="subject.height" value="1.45"/>

@@ -4,10 +4,11 @@
     PYTHONPATH=build/python /usr/bin/python3 scripts/optimize/check_reflex_small_subject.py \
         results/opt_reflex_small docs/optimization
 
-Runs the start gains and the tuned gains (DIR/best.xml) for 30 s (three times the
+Runs the start gains (scaled to the subject by the reflex rule of docs/posture-control.md)
+and the tuned gains (DIR/best.xml) for 30 s (three times the
 evaluation's 10 s) on a still platform, on the study's base vibration (10 mm, 1 Hz, phase 90)
 and on the default scenario's (5 mm, 2 Hz, 1 s ramp), and the tuned gains on the default
-subject; writes OUT/checks.csv and OUT/before_after.png (gnuplot) and copies the
+subject, and the default gains without any scaling; writes OUT/checks.csv and OUT/before_after.png (gnuplot) and copies the
 optimization's history.csv, best.json, best.xml and convergence.png into OUT.
 """
 
@@ -40,6 +41,9 @@ def main():
     for name, platform in PLATFORMS.items():
         cases.append(("start gains", "1.45 m 37.8 kg", name, SCENARIO, {**SMALL, **platform}))
         cases.append(("tuned gains", "1.45 m 37.8 kg", name, best, dict(platform)))
+    # The default gains without any subject scaling (the PD parts unscaled too).
+    cases.append(("start gains (gain_scaling=none)", "1.45 m 37.8 kg", "still", SCENARIO,
+                  {**SMALL, "controller.gain_scaling": "none"}))
     # The tuned gains on the default subject (best.xml with the subject set back).
     cases.append(("tuned gains", "1.741 m 73 kg", "still", best,
                   {"subject.height": 1.741, "subject.mass": 73}))
@@ -79,7 +83,7 @@ set multiplot layout 2,1 title 'standing_reflex.xml, 1.45 m 37.8 kg, still platf
 set grid
 set ylabel 'COM height [m]'
 set key bottom left
-plot '{out}/com_start.dat' using 1:2 with lines lw 2 title 'start gains (falls at 6.87 s)', \\
+plot '{out}/com_start.dat' using 1:2 with lines lw 2 title 'start gains (the subject rule)', \\
      '{out}/com_tuned.dat' using 1:2 with lines lw 2 title 'tuned gains (CMA-ES, 10 s evaluations)'
 set ylabel 'COM speed along x (AP) [m/s]'
 set xlabel 'time [s]'
