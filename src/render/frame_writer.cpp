@@ -1,5 +1,7 @@
 #include "vibwalk/render/frame_writer.hpp"
 
+#include "vibwalk/io/program_path.hpp"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -28,19 +30,6 @@ std::string shell_quote(const std::string& s) {
   return out + "'";
 }
 }  // namespace
-
-std::string find_in_path(const std::string& program, const std::string& search_path) {
-  std::stringstream ss(search_path);
-  std::string dir;
-  while (std::getline(ss, dir, ':')) {
-    if (dir.empty()) continue;
-    const fs::path candidate = fs::path(dir) / program;
-    std::error_code ec;
-    if (fs::is_regular_file(candidate, ec) && ::access(candidate.c_str(), X_OK) == 0)
-      return candidate.string();
-  }
-  return "";
-}
 
 FrameSequenceWriter::FrameSequenceWriter(std::string folder, double fps)
     : folder_(std::move(folder)), fps_(fps) {}
@@ -72,7 +61,7 @@ VideoResult FrameSequenceWriter::encode_mp4(const std::string& mp4_path,
   }
   const char* env_path = std::getenv("PATH");
   const std::string path_list = search_path ? *search_path : (env_path ? env_path : "");
-  const std::string ffmpeg = find_in_path("ffmpeg", path_list);
+  const std::string ffmpeg = io::find_in_path("ffmpeg", path_list);
   if (ffmpeg.empty()) {
     r.message = "ffmpeg not found on PATH: video skipped, frames are in " + folder_;
     return r;

@@ -1,5 +1,7 @@
 #include "vibwalk/runner/plots.hpp"
 
+#include "vibwalk/io/program_path.hpp"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -303,19 +305,6 @@ std::string plot_script(const PlotRequest& r, const std::string& data) {
 
 namespace {
 
-std::string find_program(const std::string& program, const std::string& path_list) {
-  std::stringstream ss(path_list);
-  std::string dir;
-  while (std::getline(ss, dir, ':')) {
-    if (dir.empty()) continue;
-    const fs::path candidate = fs::path(dir) / program;
-    std::error_code ec;
-    if (fs::is_regular_file(candidate, ec) && ::access(candidate.c_str(), X_OK) == 0)
-      return candidate.string();
-  }
-  return "";
-}
-
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
@@ -340,7 +329,7 @@ PlotResult write_plots(const PlotRequest& r) {
   }
   const char* env_path = std::getenv("PATH");
   const std::string path_list = !r.search_path.empty() ? r.search_path : env_path ? env_path : "";
-  const std::string gnuplot = find_program("gnuplot", path_list);
+  const std::string gnuplot = io::find_in_path("gnuplot", path_list);
   if (!write_file_atomically(r.dir + "/plots.gp", script, &error)) {
     out.message = error;
     return out;

@@ -202,11 +202,5 @@ TEST(FrameSequence, FailingFfmpegLeavesNoVideo) {
   fs::remove_all(dir);
 }
 
-TEST(FrameSequence, FindInPath) {
-  EXPECT_EQ(find_in_path("sh", "/nonexistent_vibwalk:/bin"), "/bin/sh");
-  EXPECT_EQ(find_in_path("sh", ""), "");
-  EXPECT_EQ(find_in_path("no_such_program_vibwalk", "/bin:/usr/bin"), "");
-}
-
 }  // namespace
 }  // namespace vibwalk::render

@@ -36,7 +36,4 @@ class FrameSequenceWriter {
   int count_ = 0;
 };
 
-/// Full path of `program` in a PATH-like list of folders, or "" if absent.
-std::string find_in_path(const std::string& program, const std::string& search_path);
-
 }  // namespace vibwalk::render
