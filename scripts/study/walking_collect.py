@@ -1,7 +1,7 @@
 """`walking_sweep.py collect OUT`: one CSV row per run folder below OUT (every summary.json,
 whatever the folder names): the drive (from the run's resolved parameters and, for a sum of
 sines, its components' .json beside the CSV), the run's end, the whole run's
-measures.walking (all_*), the steady window's measures (ss_*, walking_steps.py), the feet's slip
+measures.walking (all_*), the steady window's measures (ss_*, walking_steps.py), the feet's slip and slide
 and the entrainment (walking_entrainment.py) over the steady window.
 """
 import json
@@ -20,7 +20,8 @@ HEAD = (["case", "kind", "amplitude_m", "frequency_Hz", "phase_deg", "peak_acc_m
          "window_start_s", "window_end_s", "all_steps"]
         + [f"all_{m}_{s}" for m in walking_steps.MEASURES for s in STAT]
         + ["ss_steps"] + [f"ss_{m}_{s}" for m in walking_steps.MEASURES for s in STAT]
-        + ["slipped", "slip_L_max_m", "slip_R_max_m", "step_freq_ratio"]
+        + ["slipped", "slip_L_max_m", "slip_R_max_m", "slid", "slide_L_max_m", "slide_R_max_m",
+           "step_freq_ratio"]
         + [f"{g}_{k}" for g in ("step", "stride_L", "stride_R") for k in ("plv", "phase_deg", "p", "n")]
         + [f"control_{g}_{k}" for g in ("step", "stride_L", "stride_R") for k in ("plv", "n")]
         + ["matched_ss_steps"] + [f"matched_ss_{m}_{s}" for m in walking_steps.MEASURES
@@ -79,6 +80,10 @@ def row(folder, name, transient, before_fall, min_events, control=None):
     feet = m.get("feet", {})
     out += [int(m.get("slipped", False))] + \
         [(feet.get(x, {}).get("slip_max") or {}).get("value", math.nan) for x in ("L", "R")]
+    # slide_max: the contact's own sliding (a foot rolling over its heel or toes moves its
+    # segment, counted in slip_max, but not its contact).
+    out += [int(m.get("slid", False))] + \
+        [(feet.get(x, {}).get("slide_max") or {}).get("value", math.nan) for x in ("L", "R")]
     cad = ss["cadence"]["mean"]
     out.append(cad / 60.0 / f if math.isfinite(f) and f > 0 else math.nan)
     driven = math.isfinite(f) and f > 0 and end > transient

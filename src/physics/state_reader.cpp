@@ -16,6 +16,7 @@ void read_contacts(const PhysicsWorld::Impl& impl, double h, BodyState& state) {
   state.self_contact_points = 0;
   std::array<double, 2> weight{0, 0};
   std::array<Eigen::Vector3d, 2> moment{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  std::array<Eigen::Vector3d, 2> velocity{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   btCollisionDispatcher& dispatcher = const_cast<btCollisionDispatcher&>(impl.dispatcher);
   const int n = dispatcher.getNumManifolds();
   for (int m = 0; m < n; ++m) {
@@ -48,16 +49,25 @@ void read_contacts(const PhysicsWorld::Impl& impl, double h, BodyState& state) {
       const Eigen::Vector3d f = sign * to_eigen(imp) / h;
       const Eigen::Vector3d on_platform =
           to_eigen(platform_is_b ? pt.getPositionWorldOnB() : pt.getPositionWorldOnA());
+      const Eigen::Vector3d on_body =
+          to_eigen(platform_is_b ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB());
+      // The segment's frame is at its centre of mass (read_state fills it before this).
+      const SegmentState& g = state.segments[static_cast<size_t>(seg)];
+      const Eigen::Vector3d v_point = g.v_W + g.w_W.cross(on_body - g.pose.p_W);
       FootContact& foot = state.feet[static_cast<size_t>(side)];
       foot.force_W += f;
       ++foot.points;
       const double w = std::max(0.0, pt.getAppliedImpulse());
       weight[static_cast<size_t>(side)] += w;
       moment[static_cast<size_t>(side)] += w * on_platform;
+      velocity[static_cast<size_t>(side)] += w * v_point;
     }
   }
-  for (size_t s = 0; s < 2; ++s)
-    if (weight[s] > 0) state.feet[s].cop_W = moment[s] / weight[s];
+  for (size_t s = 0; s < 2; ++s) {
+    if (weight[s] <= 0) continue;
+    state.feet[s].cop_W = moment[s] / weight[s];
+    state.feet[s].contact_v_W = velocity[s] / weight[s];
+  }
 }
 
 }  // namespace

@@ -105,14 +105,19 @@ nlohmann::ordered_json measures_json(const measures::StandingSummary& s) {
   const char* names[2] = {"L", "R"};
   for (int k = 0; k < 2; ++k) {
     const auto& f = s.feet[static_cast<size_t>(k)];
-    feet[names[k]] = {
-        {"grf_x", signal(f.grf_x, "N")},      {"grf_y", signal(f.grf_y, "N")},
-        {"grf_z", signal(f.grf_z, "N")},      {"cop_x", signal(f.cop_x, "m")},
-        {"cop_z", signal(f.cop_z, "m")},      {"contact_fraction", f.contact_fraction},
-        {"slip_max", value(f.slip_max, "m")}, {"unloaded_time", value(f.unloaded_time, "s")}};
+    feet[names[k]] = {{"grf_x", signal(f.grf_x, "N")},
+                      {"grf_y", signal(f.grf_y, "N")},
+                      {"grf_z", signal(f.grf_z, "N")},
+                      {"cop_x", signal(f.cop_x, "m")},
+                      {"cop_z", signal(f.cop_z, "m")},
+                      {"contact_fraction", f.contact_fraction},
+                      {"slip_max", value(f.slip_max, "m")},
+                      {"slide_max", value(f.slide_max, "m")},
+                      {"unloaded_time", value(f.unloaded_time, "s")}};
   }
   j["feet"] = feet;
   j["slipped"] = s.slipped;
+  j["slid"] = s.slid;
   J am = J::array();
   for (const auto& a : s.apparent_mass)
     am.push_back({{"frequency", {{"value", a.frequency}, {"unit", "Hz"}}},

@@ -86,5 +86,40 @@ TEST(StandingMeasuresSlip, FourMillimetresIsNotSlipped) {
   EXPECT_FALSE(o.slipped);
 }
 
+// slide_max integrates the contacts' velocity relative to the platform every substep:
+// the left foot rolls (its segment moves 20 mm while the material under it moves with the
+// platform), the right slides 0.1 m/s along z relative to a platform moving at 0.05 m/s for
+// 0.1 s (10 mm). 1 ms substeps, a sample every 10.
+TEST(StandingMeasuresSlip, SlideLeavesOutAFootRollingOverItsContact) {
+  const Model& m = test::deleva();
+  const int foot_l = m.segment_index("foot_l");
+  MeasureOptions opt;
+  opt.substep = 0.001;
+  StandingMeasures sm(m, opt);
+  const BodyState s0 = test::standing_state(m);
+  for (int i = 0; i <= 100; ++i) {
+    BodyState s = s0;
+    s.time = 0.001 * i;
+    s.platform.vz = 0.05;
+    s.segments[static_cast<size_t>(foot_l)].pose.p_W.x() += 0.0002 * i;
+    for (int side = 0; side < 2; ++side) {
+      FootContact& c = s.feet[static_cast<size_t>(side)];
+      c.force_W.y() = 0.5 * m.total_mass() * 9.81;
+      c.points = 3;
+      c.contact_v_W = Eigen::Vector3d(0, 0, side == kLeft ? 0.05 : 0.15);
+    }
+    sm.add_substep(s);
+    if (i % 10 == 0) sm.add(s);
+  }
+  const StandingSummary o = sm.summary();
+  EXPECT_NEAR(o.feet[kLeft].slip_max, 0.020, 1e-12);
+  EXPECT_NEAR(o.feet[kLeft].slide_max, 0.0, 1e-15);
+  // 100 substeps of 1 ms at 0.1 m/s after the first (which anchors the loaded stretch).
+  EXPECT_NEAR(o.feet[kRight].slide_max, 0.010, 1e-12);
+  EXPECT_EQ(o.feet[kRight].slip_max, 0.0);
+  EXPECT_TRUE(o.slipped);
+  EXPECT_TRUE(o.slid);
+}
+
 }  // namespace
 }  // namespace vibwalk::measures

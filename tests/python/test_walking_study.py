@@ -47,7 +47,7 @@ def one_case(tmp_path_factory):
 
 
 def test_one_case_gives_one_row_with_the_columns(one_case):
-    _, rows = one_case
+    out, rows = one_case
     assert len(rows) == 1
     r = rows[0]
     assert list(r.keys()) == walking_collect.HEAD
@@ -57,6 +57,14 @@ def test_one_case_gives_one_row_with_the_columns(one_case):
     assert int(r["all_steps"]) >= 2 and int(r["ss_steps"]) >= 1
     assert float(r["walked_m"]) > 1.0  # walking_planar.xml walks about 1.1 m/s
     assert math.isfinite(float(r["ss_step_time_mean"]))
+    with open(os.path.join(out, CASE, "summary.json")) as fh:
+        feet = json.load(fh)["measures"]["feet"]
+    for side in ("L", "R"):
+        assert float(r[f"slide_{side}_max_m"]) == \
+            pytest.approx(feet[side]["slide_max"]["value"], rel=1e-5)  # the CSV's 6 digits
+        assert float(r[f"slip_{side}_max_m"]) == \
+            pytest.approx(feet[side]["slip_max"]["value"], rel=1e-5)  # the CSV's 6 digits
+    assert r["slid"] in ("0", "1")
 
 
 def test_steady_measures_over_the_whole_run_match_the_summary(one_case):

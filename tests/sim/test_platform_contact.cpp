@@ -63,3 +63,35 @@ TEST(PlatformContact, BlockFollowsTheMovingPlatformWithoutSlip) {
   EXPECT_LT(slip / n, 1e-3) << "mean slip [m/s]";
   EXPECT_LT(force_err / n, 0.05 * 5.0 * 1.78) << "mean |F_z - m a_z| [N]";
 }
+
+// FootContact::contact_v_W is the velocity of the foot's material at its contacts: with
+// friction 1 it moves with the platform; at friction 0.05 (mu g = 0.49 m/s^2 against a peak
+// platform acceleration of 1.78 m/s^2) the platform slides under it, and contact_v_W is the
+// block's own velocity, not the platform's.
+TEST(PlatformContact, ContactVelocityIsTheFootsMaterialAtItsContacts) {
+  for (const double friction : {1.0, 0.05}) {
+    Model m = test::foot_block();
+    m.platform.friction = friction;
+    SimulationOptions o;
+    o.platform_motion = PlatformMotion::sine(0.02, 1.5, -90);
+    Simulation sim(m, o);
+    double rel = 0, to_block = 0;
+    int n = 0;
+    while (sim.time() < 3.0) {
+      ASSERT_TRUE(sim.step()) << sim.stop_message();
+      const BodyState& s = sim.state();
+      const FootContact& f = s.feet[kLeft];
+      ASSERT_GT(f.points, 0) << "t = " << s.time;
+      rel += std::fabs(f.contact_v_W.z() - s.platform.vz);
+      const SegmentState& g = s.segments[0];
+      to_block += std::fabs(f.contact_v_W.z() - (g.v_W + g.w_W.cross(f.cop_W - g.pose.p_W)).z());
+      ++n;
+    }
+    if (friction == 1.0) {
+      EXPECT_LT(rel / n, 1e-3) << "mean |v_contact - v_platform| [m/s]";
+    } else {
+      EXPECT_GT(rel / n, 0.05) << "mean |v_contact - v_platform| [m/s]";
+    }
+    EXPECT_LT(to_block / n, 1e-3) << "friction " << friction;
+  }
+}

@@ -37,6 +37,11 @@ struct FootContact {
   Eigen::Vector3d force_W = Eigen::Vector3d::Zero();  ///< [N] on the foot, world frame
   Eigen::Vector3d cop_W = Eigen::Vector3d::Zero();    ///< [m] centre of pressure (0 if no contact)
   int points = 0;                                     ///< contact points this substep
+  /// [m/s] velocity of the foot's own material points at its contact points, each weighted
+  /// by its normal impulse, world frame (0 if no contact). A foot that rolls over its heel or
+  /// toes has this near 0 while its segments move; one that slides has the sliding velocity
+  /// plus the platform's. The measures subtract the platform's (foot_slide.hpp).
+  Eigen::Vector3d contact_v_W = Eigen::Vector3d::Zero();
 };
 
 /// The platform's prescribed motion at the state's time.

@@ -20,6 +20,17 @@ SignalSummary summarise(const RunningStats& s) {
   return o;
 }
 
+// [m/s] (x, z) velocity of a foot's contact material points relative to the platform's
+// material at the centre of pressure: the platform translates along z at vz and rolls about
+// +X through its top surface's centre line (0, 0, z) (PhysicsWorld::Impl::platform_transform).
+Eigen::Vector2d slide_velocity(const FootContact& c, const PlatformState& p) {
+  const Eigen::Vector3d r = c.cop_W - Eigen::Vector3d(0, 0, p.z);
+  const Eigen::Vector3d v_platform =
+      Eigen::Vector3d(0, 0, p.vz) + Eigen::Vector3d(p.roll_rate, 0, 0).cross(r);
+  const Eigen::Vector3d v = c.contact_v_W - v_platform;
+  return {v.x(), v.z()};
+}
+
 double ratio(double a, double b) {
   return b > 0 ? a / b : 0.0;
 }
@@ -56,6 +67,7 @@ StandingMeasures::StandingMeasures(const Model& model, MeasureOptions options)
   for (int side = 0; side < 2; ++side) {
     FootAcc& f = sums_.feet[static_cast<size_t>(side)];
     f.slip = FootSlip(opt_.slip_load_fraction * weight);
+    f.slide = FootSlip(opt_.slip_load_fraction * weight);
     f.segment = model_.segment_index(foot_names[side]);
   }
   const size_t channels = 1 + sums_.seg.size();  // the platform, then each segment
@@ -70,6 +82,14 @@ void StandingMeasures::add_substep(const BodyState& s) {
   const bool use = s.time >= opt_.start_time - 1e-12;
   double v = 0;
   if (aa_[0].push(s.platform.az, v) && use) acc_samples_[0].push_back(v);
+  if (use) {
+    for (size_t side = 0; side < 2; ++side) {
+      const FootContact& c = s.feet[side];
+      FootAcc& f = sums_.feet[side];
+      if (c.points > 0) f.slide_xz += opt_.substep * slide_velocity(c, s.platform);
+      f.slide.add(s.time, f.slide_xz, c.force_W.y());
+    }
+  }
   for (size_t k = 0; k < sums_.seg.size(); ++k) {
     const int i = sums_.seg[k].index;
     if (aa_[k + 1].push(s.segments[static_cast<size_t>(i)].a_W.z(), v) && use)
@@ -228,7 +248,9 @@ StandingSummary StandingMeasures::summary() const {
         m.samples ? static_cast<double>(f.in_contact) / static_cast<double>(m.samples) : 0.0;
     s.slip_max = f.slip.slip_max();
     s.unloaded_time = f.slip.unloaded_time();
+    s.slide_max = f.slide.slip_max();
     o.slipped = o.slipped || s.slip_max > opt_.slip_limit;
+    o.slid = o.slid || s.slide_max > opt_.slip_limit;
   }
   for (size_t i = 0; i < model_.muscles.size(); ++i) {
     o.muscle_names.push_back(model_.muscles[i].name);

@@ -43,8 +43,8 @@ struct MeasureOptions {
   double slip_load_fraction = 0.1;
   double slip_limit = 0.005;
   /// Transfer functions (add_substep): the substep [s] of the samples given to
-  /// add_substep (<= 0: no transfer functions), the decimation (substeps per analysed
-  /// sample; the anti-aliasing low-pass cuts at 0.4 of the analysed rate), and the highest
+  /// add_substep (<= 0: no transfer functions and no slide_max), the decimation (substeps per
+  /// analysed sample; the anti-aliasing low-pass cuts at 0.4 of the analysed rate), and the highest
   /// frequency reported [Hz].
   double substep = 0;
   int decimation = 1;
@@ -96,6 +96,11 @@ struct FootSummary {
   double contact_fraction = 0;        ///< of the samples
   double slip_max = 0;                ///< [m] FootSlip::slip_max (loaded: > slip_load_fraction m g)
   double unloaded_time = 0;           ///< [s] FootSlip::unloaded_time
+  /// [m] the largest sliding of the foot's contact over a loaded stretch: the integral of
+  /// the contact points' velocity relative to the platform (FootContact::contact_v_W), every
+  /// substep. Unlike slip_max (the foot segment's displacement) it leaves out a foot rolling
+  /// over its heel or toes; 0 unless substep > 0.
+  double slide_max = 0;
 };
 
 struct StandingSummary {
@@ -122,6 +127,7 @@ struct StandingSummary {
   std::size_t transfer_segment = 0;         ///< Welch segment [samples]
   int transfer_segments = 0;                ///< segments averaged
   bool slipped = false;                     ///< any foot's slip_max > slip_limit
+  bool slid = false;                        ///< any foot's slide_max > slip_limit
   std::vector<std::string> muscle_names;
   std::vector<double> activation_rms;  ///< per muscle [-]
   bool fell = false;
@@ -160,6 +166,10 @@ class StandingMeasures {
     RunningStats gx, gy, gz, cx, cz;
     std::size_t in_contact = 0;
     FootSlip slip;
+    /// Fed every substep (add_substep) with slide_xz: the integral of the contact's (x, z)
+    /// velocity relative to the platform while the foot touches it [m].
+    FootSlip slide;
+    Eigen::Vector2d slide_xz = Eigen::Vector2d::Zero();
     int segment = -1;  // the foot's segment (foot_l, foot_r), -1: none
   };
   /// Everything the summary reads from the samples given to add: copied as the standing
