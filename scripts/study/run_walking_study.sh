@@ -8,7 +8,10 @@
 #   VIBWALK_RUN: the binary; PYTHON: an interpreter with numpy (default /usr/bin/python3);
 #   JOBS: parallel runs (default nproc); DURATION: seconds per run (default 60);
 #   TRUST_CASES: the cases of the trust checks; HALF_SUBSTEP: their substep (default 0.0005,
-#   half of walking.xml's 1 ms); SKIP_TRUST=1: the main sweep only.
+#   half of walking.xml's 1 ms); SKIP_TRUST=1: the main sweep only; STUDY_OUT (the runs,
+#   default results/walking_study), STUDY_DOCS (the CSVs and tables, default
+#   docs/study/walking), STUDY_IMAGES (the figures' path prefix, default
+#   docs/images/walking_study): another controller's study beside this one's.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 scenario="$(realpath "${1:-$root/models/scenarios/walking.xml}")"
@@ -18,8 +21,9 @@ jobs="${JOBS:-$(nproc)}"
 duration="${DURATION:-60}"
 trust="${TRUST_CASES:-still,sine_a05.0mm_f1.00Hz,sine_a05.0mm_f2.00Hz,sines_a20.0mm}"
 half="${HALF_SUBSTEP:-0.0005}"
-out="$root/results/walking_study"
-docs="$root/docs/study/walking"
+out="${STUDY_OUT:-$root/results/walking_study}"
+docs="${STUDY_DOCS:-$root/docs/study/walking}"
+images="${STUDY_IMAGES:-$root/docs/images/walking_study}"
 sw="$root/scripts/study/walking_sweep.py"
 rm -rf "$out"
 mkdir -p "$out" "$docs"
@@ -68,8 +72,8 @@ for v in half_substep quarter_substep seeds contact_k_x0.1 contact_k_x10 frictio
     "$docs/summary_${v}_from2s.csv" > "$docs/trust_$v.md"
 done
 "$py" "$root/scripts/study/walking_tables.py" "$docs/summary.csv" > "$docs/tables.md"
-bash "$root/scripts/study/plot_walking.sh" "$docs/summary.csv"
-bash "$root/scripts/study/plot_walking_measures.sh" "$docs/summary.csv"
+bash "$root/scripts/study/plot_walking.sh" "$docs/summary.csv" "${images}_time_walked.png"
+bash "$root/scripts/study/plot_walking_measures.sh" "$docs/summary.csv" "${images}_measures.png"
 bash "$root/scripts/study/plot_walking_measures.sh" "$docs/summary_from2s.csv" \
-  "$root/docs/images/walking_study_measures_from2s.png"
+  "${images}_measures_from2s.png"
 echo "run_walking_study: $docs/summary*.csv, human_comparison*.md, trust_*.md, figures"
