@@ -5,7 +5,7 @@
      at 1 Hz). Each candidate runs three times (docs/optimization.md, "Robust evaluation"):
      nominal, on the 5 mm 1 Hz walkway, and with 1% motor noise at seed 4 (not one of the
      three it is checked with); its cost is the worst of the three, in 30 s runs. Same 30
-     values, step sizes and cost as stages 6-9. docs/walking.md, "Stages 4-11". -->
+     values, step sizes and cost as stages 6-9. docs/walking.md, "Stages 4-12". -->
 <vibwalk_optimization name="walking_3d_moving" version="1">
   <scenario file="../scenarios/walking.xml" duration="30"/>
   <set key="test.sagittal_plane" value="false"/>

@@ -5,7 +5,7 @@
      trajectory. Each candidate here runs three times (docs/optimization.md, "Robust
      evaluation"): nominal (0.5 ms), at 0.25 ms, and with 1% motor noise (seed 1); its cost is
      the worst of the three. Same parameters, step sizes and cost as stage 9. Run once
-     (2026-12-17) and stopped after 10 of its 20 generations: docs/walking.md, "Stages 4-11". -->
+     (2026-12-17) and stopped after 10 of its 20 generations: docs/walking.md, "Stages 4-12". -->
 <vibwalk_optimization name="walking_3d_robust" version="1">
   <scenario file="../../results/walking_3d_fine/best.xml" duration="20"/>
   <set key="substep" value="0.0005"/>

@@ -4,7 +4,7 @@
      candidate run nominal, on a walkway moving 5 mm at 1 Hz and with 1% motor noise at seed
      4, the worst of the three its cost, 30 s runs) written in place by
      scripts/walking/bake_best.py. It falls at about 15 s still and at 5 mm 1 Hz
-     (docs/walking.md, "Stages 4-11"); docs/walking-study.md, "Re-tuned on a moving walkway",
+     (docs/walking.md, "Stages 4-12"); docs/walking-study.md, "Re-tuned on a moving walkway",
      sweeps it with the study's drives. -->
 <vibwalk_scenario name="walking_moving" version="1">
   <model file="../deleva_male_walking.xml"/>
