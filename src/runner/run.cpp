@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <set>
@@ -318,11 +319,18 @@ RunResult execute_run(std::shared_ptr<const setup::RunSetup> setup, const RunReq
       break;
   }
   nlohmann::ordered_json measures_out;
-  if (run->measures()) measures_out = measures_json(run->measures()->summary());
+  double steps_until = std::numeric_limits<double>::infinity();
+  if (run->measures()) {
+    const measures::StandingSummary s = run->measures()->summary();
+    measures_out = measures_json(s);
+    // A fall's stumbling steps stay out of measures.walking: the steps up to the standing
+    // span's end, where the XcoM was last inside the base of support (walking_measures.hpp).
+    if (s.fell) steps_until = s.span_end;
+  }
   // measures.walking once the body has taken a step (heel strikes of both feet).
   if (run->walking_measures()) {
-    const measures::WalkingSummary w = run->walking_measures()->summary();
-    if (w.steps > 0) measures_out["walking"] = walking_json(w);
+    if (run->walking_measures()->summary().steps > 0)
+      measures_out["walking"] = walking_json(run->walking_measures()->summary(steps_until));
   }
   if (write && request.plots != PlotFormat::none) {
     // Drawn from the channels.csv just written (none when writing it failed).

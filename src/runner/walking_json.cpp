@@ -1,5 +1,7 @@
 #include "walking_json.hpp"
 
+#include <cmath>
+
 namespace vibwalk::runner {
 
 namespace {
@@ -11,6 +13,8 @@ nlohmann::ordered_json stat(const measures::StepStat& s) {
 nlohmann::ordered_json walking_json(const measures::WalkingSummary& w) {
   nlohmann::ordered_json j;
   j["steps"] = w.steps;
+  // A fallen run's steps end at its standing span's end; every step otherwise (no key).
+  if (std::isfinite(w.until)) j["steps_until"] = {{"value", w.until}, {"unit", "s"}};
   j["speed"] = stat(w.speed);
   j["step_length"] = stat(w.step_length);
   j["step_width"] = stat(w.step_width);

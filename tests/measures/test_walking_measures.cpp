@@ -112,6 +112,28 @@ TEST(WalkingMeasures, AGaitWorkedByHand) {
   EXPECT_EQ(w.events.front().side, 1);
 }
 
+// summary(until): the steps closing at or before `until` (the runner's cut of a fall's
+// stumbling steps). The steps close at 0.9995, 1.4995, 1.9995 and 2.4995 s; widths 0.10,
+// 0.12, 0.12, 0.10 m.
+TEST(WalkingMeasures, UntilKeepsTheStepsClosedByThen) {
+  const WalkingMeasures m = gait(still, still);
+  const WalkingSummary all = m.summary();
+  EXPECT_TRUE(std::isinf(all.until));
+  const WalkingSummary two = m.summary(1.4995);  // exactly a closing heel strike: kept
+  EXPECT_EQ(two.until, 1.4995);
+  ASSERT_EQ(two.steps, 2);
+  EXPECT_NEAR(two.step_width.mean, 0.11, 1e-12);
+  EXPECT_NEAR(two.step_width.std, 0.01, 1e-12);
+  EXPECT_EQ(two.cost_of_transport.n, 2);
+  EXPECT_EQ(two.events.size(), all.events.size());  // every event, whatever `until`
+  const WalkingSummary three = m.summary(2.2);
+  ASSERT_EQ(three.steps, 3);
+  EXPECT_NEAR(three.step_width.mean, (0.10 + 0.12 + 0.12) / 3, 1e-12);
+  EXPECT_EQ(m.summary(0.9).steps, 0);
+  EXPECT_EQ(m.summary(0.9).step_time.n, 0);
+  EXPECT_EQ(m.summary(10.0).steps, 4);
+}
+
 int count(const WalkingSummary& w, GaitEventKind kind) {
   int n = 0;
   for (const GaitEvent& e : w.events) n += e.kind == kind;

@@ -1,5 +1,6 @@
 vibwalk_add_test(runner_tests test_run.cpp test_run_fall.cpp test_output_dir.cpp test_frontal_muscles.cpp
-  test_rescaled_standing.cpp test_walking_metabolic.cpp test_walking_planar.cpp)
+  test_rescaled_standing.cpp test_walking_metabolic.cpp test_walking_planar.cpp
+  test_walking_fall_steps.cpp)
 
 vibwalk_add_test(runner_speed_tests test_speed_settings.cpp)
 target_link_libraries(runner_speed_tests PRIVATE vibwalk_runner nlohmann_json::nlohmann_json)

@@ -39,6 +39,7 @@ void expect_walks_10s(const std::string& scenario, double lo, double hi) {
   EXPECT_TRUE(a["fall_time"].is_null());
   const nlohmann::json& w = a["measures"]["walking"];
   EXPECT_GE(w["steps"].get<int>(), 12);
+  EXPECT_FALSE(w.contains("steps_until")) << "no fall: every step counts";
   EXPECT_GT(w["speed"]["mean"].get<double>(), lo);
   EXPECT_LT(w["speed"]["mean"].get<double>(), hi);
   const nlohmann::json b = run_walker(scenario, scenario + "_b");

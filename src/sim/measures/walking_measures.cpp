@@ -80,18 +80,21 @@ void WalkingMeasures::heel_strike(int side, double t, const WalkingSample& s) {
   if (step_side_ >= 0 && step_side_ != side && t > step_t_) {
     const int from = step_side_;
     const double dt = t - step_t_;
-    time_.push_back(dt);
-    length_.push_back(s.foot_x[size_t(side)] - s.foot_x[size_t(from)]);
-    width_.push_back(std::fabs(s.foot_z[size_t(side)] - s.foot_z[size_t(from)]));
-    speed_.push_back((s.com_x - step_com_x_) / dt);
-    ds_.push_back(std::max(0.0, step_both_) / dt);
-    sway_.push_back(trunk_hi_ - trunk_lo_);
+    Step st;
+    st.t_end = t;
+    st.time = dt;
+    st.length = s.foot_x[size_t(side)] - s.foot_x[size_t(from)];
+    st.width = std::fabs(s.foot_z[size_t(side)] - s.foot_z[size_t(from)]);
+    st.speed = (s.com_x - step_com_x_) / dt;
+    st.ds = std::max(0.0, step_both_) / dt;
+    st.sway = trunk_hi_ - trunk_lo_;
     const double xcom = (s.com_z - s.walkway_z) + (s.com_vz - s.walkway_vz) / omega0_;
     const double foot = s.foot_z[size_t(side)] - s.walkway_z;
-    mos_.push_back(side == 1 ? foot - xcom : xcom - foot);
-    power_.push_back(step_energy_ / (body_mass_ * dt));
+    st.mos = side == 1 ? foot - xcom : xcom - foot;
+    st.power = step_energy_ / (body_mass_ * dt);
     const double travel = s.com_x - step_com_x_;
-    if (travel > 0) cot_.push_back(step_energy_ / (body_mass_ * travel));
+    st.cot = travel > 0 ? step_energy_ / (body_mass_ * travel) : std::nan("");
+    steps_.push_back(st);
   }
   step_side_ = side;
   step_t_ = t;
@@ -132,22 +135,35 @@ void WalkingMeasures::add(const WalkingSample& s) {
   prev_ = s;
 }
 
-WalkingSummary WalkingMeasures::summary() const {
+WalkingSummary WalkingMeasures::summary(double until) const {
   WalkingSummary out;
   out.events = events_;
-  out.steps = static_cast<int>(time_.size());
-  out.speed = stat(speed_, "m/s");
-  out.step_length = stat(length_, "m");
-  out.step_width = stat(width_, "m");
-  out.step_time = stat(time_, "s");
-  std::vector<double> cadence;
-  for (double dt : time_) cadence.push_back(60.0 / dt);
+  out.until = until;
+  std::vector<double> speed, length, width, time, cadence, ds, mos, sway, power, cot;
+  for (const Step& st : steps_) {
+    if (!(st.t_end <= until)) continue;
+    speed.push_back(st.speed);
+    length.push_back(st.length);
+    width.push_back(st.width);
+    time.push_back(st.time);
+    cadence.push_back(60.0 / st.time);
+    ds.push_back(st.ds);
+    mos.push_back(st.mos);
+    sway.push_back(st.sway);
+    power.push_back(st.power);
+    if (!std::isnan(st.cot)) cot.push_back(st.cot);
+  }
+  out.steps = static_cast<int>(time.size());
+  out.speed = stat(speed, "m/s");
+  out.step_length = stat(length, "m");
+  out.step_width = stat(width, "m");
+  out.step_time = stat(time, "s");
   out.cadence = stat(cadence, "steps/min");
-  out.double_support_fraction = stat(ds_, "-");
-  out.mos_ml_heel_strike = stat(mos_, "m");
-  out.trunk_ml_sway = stat(sway_, "m");
-  out.metabolic_power = stat(power_, "W/kg");
-  out.cost_of_transport = stat(cot_, "J/(kg m)");
+  out.double_support_fraction = stat(ds, "-");
+  out.mos_ml_heel_strike = stat(mos, "m");
+  out.trunk_ml_sway = stat(sway, "m");
+  out.metabolic_power = stat(power, "W/kg");
+  out.cost_of_transport = stat(cot, "J/(kg m)");
   return out;
 }
 

@@ -33,6 +33,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,8 @@ struct StepStat {
 struct WalkingSummary {
   std::vector<GaitEvent> events;  ///< every heel strike and toe-off, in time order
   int steps = 0;
+  /// [s] the steps counted close at or before this time (summary's `until`; +inf: all)
+  double until = std::numeric_limits<double>::infinity();
   StepStat speed, step_length, step_width, step_time, cadence, double_support_fraction,
       mos_ml_heel_strike, trunk_ml_sway, metabolic_power, cost_of_transport;
 };
@@ -92,7 +95,11 @@ class WalkingMeasures {
   /// One sample; samples come in time order. Streaming: memory grows with the steps, not
   /// with the samples (the window runs for hours).
   void add(const WalkingSample& s);
-  WalkingSummary summary() const;
+  /// The steps whose closing heel strike is at or before `until` [s] (default: all), and
+  /// every event. The runner passes a fallen run's standing span end (the last time the XcoM
+  /// was inside the base of support before the fall), so that the fall's stumbling steps
+  /// stay out of the means.
+  WalkingSummary summary(double until = std::numeric_limits<double>::infinity()) const;
 
  private:
   /// A heel strike at time t between the last sample and `s`; closes the step it ends.
@@ -112,7 +119,12 @@ class WalkingMeasures {
   int step_side_ = -1;
   double step_t_ = 0, step_com_x_ = 0, step_both_ = 0, trunk_lo_ = 0, trunk_hi_ = 0;
   double step_energy_ = 0;  ///< [J] since the step's heel strike
-  std::vector<double> speed_, length_, width_, time_, ds_, mos_, sway_, power_, cot_;
+  /// One closed step: its closing heel strike's time and its values (cot: NaN when the COM
+  /// did not move forward over it).
+  struct Step {
+    double t_end, speed, length, width, time, ds, mos, sway, power, cot;
+  };
+  std::vector<Step> steps_;
 };
 
 }  // namespace vibwalk::measures
