@@ -76,4 +76,7 @@ bash "$root/scripts/study/plot_walking.sh" "$docs/summary.csv" "${images}_time_w
 bash "$root/scripts/study/plot_walking_measures.sh" "$docs/summary.csv" "${images}_measures.png"
 bash "$root/scripts/study/plot_walking_measures.sh" "$docs/summary_from2s.csv" \
   "${images}_measures_from2s.png"
+bash "$root/scripts/study/plot_walking_measures.sh" "$docs/summary_from2s.csv" \
+  "${images}_measures_amplitude_from2s.png" amplitude
+bash "$root/scripts/study/plot_walking_human.sh" "$docs/summary_from2s.csv" "${images}_human.png"
 echo "run_walking_study: $docs/summary*.csv, human_comparison*.md, trust_*.md, figures"

@@ -191,3 +191,20 @@ def test_compare_matched_sets_each_case_against_its_own_still_window():
     assert got["step_width_mean"] == "agree"
     got = {k: v for _, k, _, _, _, _, v in walking_compare.compare([still, case], "ss")}
     assert got["step_width_mean"] == "disagree"
+
+
+def test_figure_scripts(tmp_path):
+    """The measures against amplitude and the human-change figure draw from the committed
+    study CSV; a wrong axis is refused with its message."""
+    csv_path = os.path.join(ROOT, "docs", "study", "walking", "summary_from2s.csv")
+    for script, args in [("plot_walking_measures.sh", ["amplitude"]), ("plot_walking_human.sh", [])]:
+        png = tmp_path / (script + ".png")
+        r = subprocess.run(["bash", os.path.join(STUDY, script), csv_path, str(png), *args],
+                           capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    r = subprocess.run(["bash", os.path.join(STUDY, "plot_walking_measures.sh"), csv_path,
+                        str(tmp_path / "x.png"), "time"], capture_output=True, text=True)
+    assert (r.returncode, r.stderr) == (
+        2, "plot_walking_measures.sh: error: the axis is frequency or amplitude, not 'time'\n")
+    assert not (tmp_path / "x.png").exists()
