@@ -304,7 +304,8 @@ void build_body(const Model& model, const PhysicsOptions& options, PhysicsWorld:
 
   // --- the root held in the sagittal plane (its plane and angles taken in set_pose) ---
   if (options.sagittal_plane) {
-    auto hold = std::make_unique<SagittalHold>(&mb, options.max_limit_impulse);
+    auto hold = std::make_unique<SagittalHold>(
+        &mb, options.max_limit_impulse, options.sagittal_max_force, options.sagittal_max_torque);
     impl.sagittal = hold.get();
     impl.world.addMultiBodyConstraint(hold.get());
     impl.constraints.push_back(std::move(hold));

@@ -3,6 +3,7 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace vibwalk {
@@ -15,8 +16,11 @@ btMatrix3x3 base_rotation(const btMultiBody& body) {
 }
 }  // namespace
 
-SagittalHold::SagittalHold(btMultiBody* body, btScalar max_impulse)
-    : btMultiBodyConstraint(body, nullptr, -1, -1, 3, false, MULTIBODY_CONSTRAINT_FIXED) {
+SagittalHold::SagittalHold(btMultiBody* body, btScalar max_impulse, btScalar max_force,
+                           btScalar max_torque)
+    : btMultiBodyConstraint(body, nullptr, -1, -1, 3, false, MULTIBODY_CONSTRAINT_FIXED),
+      max_force_(max_force),
+      max_torque_(max_torque) {
   m_maxAppliedImpulse = max_impulse;
   R0_.setIdentity();
   finalizeMultiDof();
@@ -47,12 +51,20 @@ void SagittalHold::errors(btScalar out[3]) const {
   out[2] = std::atan2(e.x(), e.z());
 }
 
+btScalar SagittalHold::row_bound(int i, btScalar h) const {
+  const btScalar limit = (i == 0 ? max_force_ : max_torque_) * h;
+  return std::isfinite(limit) ? std::min(m_maxAppliedImpulse, limit) : m_maxAppliedImpulse;
+}
+
 void SagittalHold::createConstraintRows(btMultiBodyConstraintArray& rows,
                                         btMultiBodyJacobianData& data,
                                         const btContactSolverInfo& info) {
   if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
   btScalar err[3];
   errors(err);
+  // A bounded hold resists the rates only: no Baumgarte pull back to the plane (header).
+  for (int i = 0; i < 3; ++i)
+    if (std::isfinite((i == 0 ? max_force_ : max_torque_))) err[i] = 0;
   const btVector3 zero(0, 0, 0);
   const btVector3 pos = m_bodyA->getBasePos();
   for (int i = 0; i < 3; ++i) {
@@ -71,8 +83,9 @@ void SagittalHold::createConstraintRows(btMultiBodyConstraintArray& rows,
     // X and Y. fillMultiBodyConstraint drives J v to -err erp / h (Bullet's Baumgarte term).
     const btVector3 lin = i == 0 ? btVector3(0, 0, 1) : zero;
     const btVector3 ang = i == 1 ? btVector3(1, 0, 0) : i == 2 ? btVector3(0, 1, 0) : zero;
-    fillMultiBodyConstraint(row, data, nullptr, nullptr, ang, lin, pos, pos, err[i], info,
-                            -m_maxAppliedImpulse, m_maxAppliedImpulse, i > 0);
+    const btScalar bound = row_bound(i, info.m_timeStep);
+    fillMultiBodyConstraint(row, data, nullptr, nullptr, ang, lin, pos, pos, err[i], info, -bound,
+                            bound, i > 0);
   }
 }
 

@@ -165,6 +165,8 @@ void PhysicsWorld::read_state(double h, BodyState& state) const {
     state.com_v_W = mv / m;
   }
   read_contacts(impl, h, state);
+  if (impl.sagittal)
+    for (int i = 0; i < 3; ++i) state.sagittal_hold[i] = impl.sagittal->getAppliedImpulse(i) / h;
 }
 
 }  // namespace vibwalk

@@ -127,6 +127,15 @@ bool run_options(RunSetup& r, Diagnostics& diag) {
     diag.error(s.path, s.root_line, "test.sagittal_plane needs root=free, the root is held");
     return false;
   }
+  const bool bounded = std::isfinite(s.sagittal_max_force) || std::isfinite(s.sagittal_max_torque);
+  if (bounded && !s.sagittal_plane) {
+    diag.error(s.path, s.root_line,
+               "test.sagittal_plane.max_force and .max_torque bound the hold: they need "
+               "test.sagittal_plane=true");
+    return false;
+  }
+  o.sagittal_max_force = s.sagittal_max_force;
+  o.sagittal_max_torque = s.sagittal_max_torque;
   o.guard = s.guard;
   if (s.solver_iterations) o.solver_iterations = *s.solver_iterations;
   if (s.solver_residual_threshold) o.solver_residual_threshold = *s.solver_residual_threshold;
@@ -198,6 +207,10 @@ bool run_options(RunSetup& r, Diagnostics& diag) {
   for (const auto& c : channels.all()) all_names.push_back(c.name);
   if (r.controller == ControllerKind::walking)  // added by the Run (setup/run.cpp)
     all_names.insert(all_names.end(), {"gait.L.stance", "gait.R.stance"});
+  if (s.sagittal_plane)  // setup/run.cpp too
+    all_names.insert(all_names.end(),
+                     {"test.sagittal_plane.force", "test.sagittal_plane.roll_torque",
+                      "test.sagittal_plane.yaw_torque"});
   if (!m.muscles.empty()) all_names.push_back("metabolic.power");  // setup/run.cpp too
   for (const auto& p : s.record.channels)
     if (select_names(all_names, {p}, {}).empty())

@@ -122,6 +122,12 @@ void add_run_keys(Adder& add, Model& m, Scenario& s) {
       });
   add("test.sagittal_plane", "test.sagittal_plane", bool_of(s.sagittal_plane),
       bool_into(s.sagittal_plane));
+  add("test.sagittal_plane.max_force", "test.sagittal_plane.max_force",
+      number_of(s.sagittal_max_force),
+      number_into(s.sagittal_max_force, "test.sagittal_plane.max_force"));
+  add("test.sagittal_plane.max_torque", "test.sagittal_plane.max_torque",
+      number_of(s.sagittal_max_torque),
+      number_into(s.sagittal_max_torque, "test.sagittal_plane.max_torque"));
   add("record.rate", "record.rate", number_of(s.record.rate),
       number_into(s.record.rate, "record.rate"));
   add(

@@ -64,6 +64,13 @@ Run::Run(std::shared_ptr<const RunSetup> setup, std::vector<Actuator*> extra)
     for (int side : {0, 1})
       channels_.add({side == 0 ? "gait.L.stance" : "gait.R.stance", "-"},
                     [this, side] { return walking_->in_stance(side) ? 1.0 : 0.0; });
+  if (s.options.sagittal_plane) {  // the hold's loads on the root (docs/walking.md)
+    const char* names[3] = {"test.sagittal_plane.force", "test.sagittal_plane.roll_torque",
+                            "test.sagittal_plane.yaw_torque"};
+    for (int i = 0; i < 3; ++i)
+      channels_.add({names[i], i == 0 ? "N" : "N m"},
+                    [this, i] { return sim_->state().sagittal_hold[i]; });
+  }
   if (muscles_->size() > 0) {  // docs/walking.md "Measures": Wang 2012, basal included
     metabolic_ = std::make_unique<MetabolicPower>(*s.model);
     channels_.add({"metabolic.power", "W"}, [this] { return metabolic_->watts(*muscles_); });

@@ -16,6 +16,8 @@ PhysicsOptions physics_options(const Model& model, const SimulationOptions& o) {
   p.root_held = o.root_held;
   p.held_segment = o.held_segment;
   p.sagittal_plane = o.sagittal_plane;
+  p.sagittal_max_force = o.sagittal_max_force;
+  p.sagittal_max_torque = o.sagittal_max_torque;
   p.leg_self_collision = o.leg_self_collision.value_or(model.simulation.leg_self_collision);
   p.gravity = model.simulation.gravity;
   p.solver_iterations = o.solver_iterations;

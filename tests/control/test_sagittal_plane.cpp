@@ -26,7 +26,7 @@ struct PelvisTrack {
 };
 
 PelvisTrack run_walking(const std::vector<std::string>& extra, double duration,
-                        bool keep_states = false) {
+                        bool keep_states = false, Eigen::Vector3d* max_hold = nullptr) {
   std::vector<std::string> sets = {"duration=" + format_double(duration), "record.channels=time",
                                    "fall.stop=false"};
   sets.insert(sets.end(), extra.begin(), extra.end());
@@ -48,6 +48,7 @@ PelvisTrack run_walking(const std::vector<std::string>& extra, double duration,
     t.max_yaw = std::max(t.max_yaw, std::fabs(std::atan2(e.x(), e.z())));
     if (++n % 10 == 0) t.com.push_back(s.com_W);
     if (keep_states) t.states.push_back(s);
+    if (max_hold) *max_hold = max_hold->cwiseMax(s.sagittal_hold.cwiseAbs());
   }
   return t;
 }
@@ -98,6 +99,40 @@ TEST(SagittalPlane, OffIsTheRunWithoutTheKey) {
     }
 }
 
+TEST(SagittalPlane, ABoundedHoldGivesWayAndReadsItsLoads) {
+  // Pushed sideways at 0.3 m/s, the rigid hold carries up to 9.3 kN (measured: the push's
+  // momentum removed within a few steps); bounded at 20 N and 5 N m, it gives way: the pelvis moves
+  // sideways and the loads read on the channels stay within the bounds.
+  Eigen::Vector3d rigid = Eigen::Vector3d::Zero(), bounded = Eigen::Vector3d::Zero();
+  const PelvisTrack r =
+      run_walking({"initial.root.vz=0.3", "test.sagittal_plane=true"}, 0.5, false, &rigid);
+  const PelvisTrack b =
+      run_walking({"initial.root.vz=0.3", "test.sagittal_plane=true",
+                   "test.sagittal_plane.max_force=20", "test.sagittal_plane.max_torque=5"},
+                  0.5, false, &bounded);
+  std::printf(
+      "largest loads, rigid: %.1f N, %.1f N m, %.1f N m; bounded: %.3f N, %.3f N m, "
+      "%.3f N m; lateral move %.3e m (rigid), %.3f m (bounded)\n",
+      rigid[0], rigid[1], rigid[2], bounded[0], bounded[1], bounded[2], r.max_z, b.max_z);
+  EXPECT_GT(rigid[0], 1000);
+  EXPECT_LT(r.max_z, 1e-5);
+  EXPECT_NEAR(bounded[0], 20, 1e-9);  // the push saturates it
+  EXPECT_LE(bounded[1], 5 + 1e-9);
+  EXPECT_LE(bounded[2], 5 + 1e-9);
+  EXPECT_GT(b.max_z, 0.05);
+  // Bounds of zero: the walker of the free run (measured: the same COM over 0.2 s; over
+  // seconds the three idle rows in the solver's sweep change the rounding, so 1e-6 m).
+  const PelvisTrack free = run_walking({}, 0.2);
+  const PelvisTrack zero =
+      run_walking({"test.sagittal_plane=true", "test.sagittal_plane.max_force=0",
+                   "test.sagittal_plane.max_torque=0"},
+                  0.2);
+  double d = 0;
+  for (size_t k = 0; k < free.com.size(); ++k) d = std::max(d, (free.com[k] - zero.com[k]).norm());
+  std::printf("bounds of zero against the free run: COM within %.3e m over 0.2 s\n", d);
+  EXPECT_LT(d, 1e-6);
+}
+
 std::string compile_problem(const std::vector<std::string>& sets) {
   try {
     setup::Run run(test::compile_or_throw(kWalking, sets));
@@ -122,6 +157,12 @@ TEST(SagittalPlane, BadInputsAreRefused) {
   EXPECT_EQ(compile_problem({"test.sagittal_plane=true", "root=held"}),
             std::string(VIBWALK_SOURCE_DIR) + "/" + kWalking + ":" + std::to_string(root_line) +
                 ": error: test.sagittal_plane needs root=free, the root is held\n");
+  EXPECT_EQ(compile_problem({"test.sagittal_plane.max_force=10"}),
+            std::string(VIBWALK_SOURCE_DIR) + "/" + kWalking + ":" + std::to_string(root_line) +
+                ": error: test.sagittal_plane.max_force and .max_torque bound the hold: they "
+                "need test.sagittal_plane=true\n");
+  EXPECT_EQ(compile_problem({"test.sagittal_plane=true", "test.sagittal_plane.max_torque=-1"}),
+            "test: error: key 'test.sagittal_plane.max_torque': must be >= 0, got -1\n");
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 #include "test_models.hpp"
@@ -93,4 +94,66 @@ TEST(SagittalHold, NeedsAFreeRoot) {
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "the sagittal plane hold needs a free root, not a held one");
   }
+}
+
+namespace {
+
+struct Pushed {
+  double lateral_v = 0, roll_rate = 0;             ///< [m/s], [rad/s] after 0.5 s
+  Eigen::Vector3d hold = Eigen::Vector3d::Zero();  ///< the hold's loads in the last step
+};
+
+/// The capsule (3 kg, I_x 0.041875 kg m^2) pushed by a constant lateral force [N] at its COM
+/// and a constant roll torque [N m] for 0.5 s at 1 ms, held by a hold bounded by max_force and
+/// max_torque.
+Pushed push_capsule(double force, double torque, double max_force, double max_torque) {
+  const Model m = test::free_capsule();
+  PhysicsOptions o;
+  o.build_platform = false;
+  o.sagittal_plane = true;
+  o.sagittal_max_force = max_force;
+  o.sagittal_max_torque = max_torque;
+  PhysicsWorld world(m, o);
+  const double h = 1e-3;
+  BodyState s = BodyState::zeros(m);
+  world.read_state(h, s);
+  for (int i = 0; i < 500; ++i) {
+    BodyCommands c;
+    c.reset(m);
+    c.forces.push_back({0, s.segments[0].pose.p_W, Eigen::Vector3d(0, 0, force)});
+    c.torques.push_back({0, Eigen::Vector3d(torque, 0, 0)});
+    world.apply(c, s);
+    world.step(h);
+    world.read_state(h, s);
+  }
+  return {s.segments[0].v_W.z(), s.segments[0].w_W.x(), s.sagittal_hold};
+}
+
+}  // namespace
+
+TEST(SagittalHold, ABoundedHoldGivesWayByTheLoadBeyondItsBound) {
+  // 30 N and 0.6 N m against bounds of 12 N and 0.5 N m: the rest accelerates the capsule,
+  // (30 - 12) / 3 = 6 m/s^2 and (0.6 - 0.5) / 0.041875 = 2.39 rad/s^2, for 0.5 s (it rolls
+  // 0.3 rad, so the yaw row's error stays small).
+  const double Ix = 3 * (3 * 0.05 * 0.05 + 0.4 * 0.4) / 12;
+  const Pushed p = push_capsule(30, 0.6, 12, 0.5);
+  EXPECT_NEAR(p.lateral_v, 0.5 * (30 - 12) / 3.0, 1e-6);
+  EXPECT_NEAR(p.roll_rate, 0.5 * (0.6 - 0.5) / Ix, 1e-6);
+  // The channel's reading: the hold pushes back with its bounds.
+  EXPECT_NEAR(p.hold[0], -12, 1e-9);
+  EXPECT_NEAR(p.hold[1], -0.5, 1e-9);
+  EXPECT_NEAR(p.hold[2], 0, 1e-9);
+  // Within its bounds it holds as the rigid hold does, and reads the load it carries.
+  const Pushed held = push_capsule(10, 0.4, 12, 0.5);
+  EXPECT_LT(std::fabs(held.lateral_v) + std::fabs(held.roll_rate), 1e-9);
+  EXPECT_NEAR(held.hold[0], -10, 1e-6);
+  EXPECT_NEAR(held.hold[1], -0.4, 1e-6);
+  const double inf = std::numeric_limits<double>::infinity();
+  const Pushed rigid = push_capsule(30, 2, inf, inf);
+  EXPECT_LT(std::fabs(rigid.lateral_v) + std::fabs(rigid.roll_rate), 1e-9);
+  EXPECT_NEAR(rigid.hold[0], -30, 1e-6);
+  // Bounds of zero: the capsule moves as if unheld.
+  const Pushed none = push_capsule(30, 2, 0, 0);
+  EXPECT_NEAR(none.lateral_v, 0.5 * 30 / 3.0, 1e-9);
+  EXPECT_NEAR(none.roll_rate, 0.5 * 2 / Ix, 1e-9);
 }

@@ -65,6 +65,10 @@ struct BodyState {
   double max_penetration = 0;   ///< [m] deepest body-platform contact (>= 0)
   int contact_points = 0;       ///< body-platform contact points
   int self_contact_points = 0;  ///< body-body contact points (legs, with leg self-collision)
+  /// The sagittal-plane hold's loads on the root in the last step (test.sagittal_plane):
+  /// [0] the lateral force along world Z [N], [1] the torque about world X (roll) and [2]
+  /// about world Y (yaw) [N m]; zero without the hold.
+  Eigen::Vector3d sagittal_hold = Eigen::Vector3d::Zero();
 
   /// Sized for the model, everything zero.
   static BodyState zeros(const Model& model);

@@ -4,6 +4,8 @@
 // See docs/physics.md.
 #pragma once
 
+#include <limits>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,6 +30,11 @@ struct PhysicsOptions {
   /// pitch free. A three-row Bullet multibody constraint (sagittal_hold.hpp); needs a free
   /// root (root_held false).
   bool sagittal_plane = false;
+  /// With sagittal_plane: the hold's bounds (keys test.sagittal_plane.max_force [N] on the
+  /// lateral row, .max_torque [N m] on roll and yaw); infinity: bounded by max_limit_impulse
+  /// only (the rigid hold). Beyond them the hold gives way: an assist, not a constraint.
+  double sagittal_max_force = std::numeric_limits<double>::infinity();
+  double sagittal_max_torque = std::numeric_limits<double>::infinity();
   /// Legs collide with each other (left leg vs right leg); segments of one leg never
   /// collide with each other. Default from Model::simulation.leg_self_collision.
   bool leg_self_collision = false;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -185,6 +186,10 @@ struct Scenario {
   /// Key test.sagittal_plane: the (free) root held in the sagittal plane, a test option
   /// (PhysicsOptions::sagittal_plane; docs/walking.md).
   bool sagittal_plane = false;
+  /// Keys test.sagittal_plane.max_force [N] and .max_torque [N m]: the hold's bounds (an
+  /// assist that gives way beyond them); infinity (the default): the rigid hold.
+  double sagittal_max_force = std::numeric_limits<double>::infinity();
+  double sagittal_max_torque = std::numeric_limits<double>::infinity();
   std::vector<InitialAngle> initial;
   /// The start state's velocities (keys initial_rate.<JOINT>.<COORD> [deg/s] and
   /// initial.root.vx|vy|vz [m/s], world frame); unset: at rest.

@@ -3,6 +3,7 @@
 // moments, steps Bullet once, reads the state back and checks it. See docs/physics.md.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,6 +25,9 @@ struct SimulationOptions {
   bool root_held = false;       ///< PhysicsOptions::root_held
   int held_segment = 0;         ///< with root_held: the segment held in space (0: the root)
   bool sagittal_plane = false;  ///< PhysicsOptions::sagittal_plane (test.sagittal_plane)
+  /// PhysicsOptions::sagittal_max_force [N], sagittal_max_torque [N m]
+  double sagittal_max_force = std::numeric_limits<double>::infinity();
+  double sagittal_max_torque = std::numeric_limits<double>::infinity();
   std::optional<bool> leg_self_collision;  ///< unset: Model::simulation.leg_self_collision
   PlatformMotion platform_motion;          ///< default: still
   bool build_platform = true;              ///< false: no platform box (hanging tests)
