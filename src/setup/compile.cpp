@@ -128,12 +128,10 @@ bool run_options(RunSetup& r, Diagnostics& diag) {
     return false;
   }
   const bool bounded = std::isfinite(s.sagittal_max_force) || std::isfinite(s.sagittal_max_torque);
-  if (bounded && !s.sagittal_plane) {
-    diag.error(s.path, s.root_line,
-               "test.sagittal_plane.max_force and .max_torque bound the hold: they need "
-               "test.sagittal_plane=true");
-    return false;
-  }
+  if (bounded && !s.sagittal_plane)  // e.g. a bounded walker's file run with the hold off
+    diag.warning(s.path, s.root_line,
+                 "test.sagittal_plane.max_force and .max_torque bound the hold, and "
+                 "test.sagittal_plane is false: they are ignored");
   o.sagittal_max_force = s.sagittal_max_force;
   o.sagittal_max_torque = s.sagittal_max_torque;
   o.guard = s.guard;

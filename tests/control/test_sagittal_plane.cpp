@@ -157,10 +157,18 @@ TEST(SagittalPlane, BadInputsAreRefused) {
   EXPECT_EQ(compile_problem({"test.sagittal_plane=true", "root=held"}),
             std::string(VIBWALK_SOURCE_DIR) + "/" + kWalking + ":" + std::to_string(root_line) +
                 ": error: test.sagittal_plane needs root=free, the root is held\n");
-  EXPECT_EQ(compile_problem({"test.sagittal_plane.max_force=10"}),
+  // Bounds with the hold off (a bounded walker's file run free): a warning, and the run is
+  // built.
+  setup::SetupRequest request;
+  request.path = std::string(VIBWALK_SOURCE_DIR) + "/" + kWalking;
+  request.overrides.push_back(
+      *setup::parse_assignment("test.sagittal_plane.max_force=10", nullptr));
+  Diagnostics diag;
+  EXPECT_TRUE(setup::compile(request, diag));
+  EXPECT_EQ(diag.format(),
             std::string(VIBWALK_SOURCE_DIR) + "/" + kWalking + ":" + std::to_string(root_line) +
-                ": error: test.sagittal_plane.max_force and .max_torque bound the hold: they "
-                "need test.sagittal_plane=true\n");
+                ": warning: test.sagittal_plane.max_force and .max_torque bound the hold, and "
+                "test.sagittal_plane is false: they are ignored\n");
   EXPECT_EQ(compile_problem({"test.sagittal_plane=true", "test.sagittal_plane.max_torque=-1"}),
             "test: error: key 'test.sagittal_plane.max_torque': must be >= 0, got -1\n");
 }

@@ -158,3 +158,18 @@ TEST(WalkingConverged, ItsGaitMovesUnder1PercentFrom0_5To0_25msButNotWithTheMode
   ASSERT_TRUE(c["fall_time"].is_null() && d["fall_time"].is_null());
   EXPECT_GT(walking_change(c, d, "speed"), 0.02);
 }
+
+TEST(WalkingPlanarConverged, WalksInIssue16sSpeedRangeAndMovesUnder1PercentAtHalfItsSubstep) {
+  // Stage 26 (docs/walking.md, "Stages 26-31"), held in the sagittal plane: measured over 10 s
+  // at its 0.5 ms, 16 steps at 1.128 m/s, 0.666 m, 97.7 steps/min; at 0.25 ms 1.132 m/s
+  // (0.31%), 0.667 m (0.16%), 97.8 steps/min (0.15%).
+  expect_walks_10s("walking_planar_converged.xml", 1.05, 1.25);
+  const nlohmann::json a = run_walker("walking_planar_converged.xml", "planar_converged_h");
+  const nlohmann::json b =
+      run_walker("walking_planar_converged.xml", "planar_converged_h2",
+                 {"record.rate=10", "record.channels=com.*", "substep=0.00025"});
+  ASSERT_TRUE(a["fall_time"].is_null() && b["fall_time"].is_null());
+  EXPECT_LT(walking_change(a, b, "speed"), 0.01);
+  EXPECT_LT(walking_change(a, b, "step_length"), 0.01);
+  EXPECT_LT(walking_change(a, b, "cadence"), 0.01);
+}
