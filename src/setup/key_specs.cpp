@@ -59,10 +59,10 @@ std::vector<KeySpec> make_specs() {
            "the segment held in space (sets root=held)"),
       word("test.sagittal_plane", "true | false", "false",
            "test option: the free root held in the sagittal plane (no lateral move, roll, yaw)"),
-      num("test.sagittal_plane.max_force", "N", nonneg, "unbounded (the rigid hold)",
+      num("test.sagittal_plane.max_force", "N", nonneg, "inf (unbounded: the rigid hold)",
           "with test.sagittal_plane: bounds the hold's lateral force; bounded, it resists"
           " the motion only (no pull back to the plane)"),
-      num("test.sagittal_plane.max_torque", "N m", nonneg, "unbounded (the rigid hold)",
+      num("test.sagittal_plane.max_torque", "N m", nonneg, "inf (unbounded: the rigid hold)",
           "with test.sagittal_plane: bounds the hold's roll and yaw torques (as max_force)"),
       word("controller", "none | pd_posture | reflex | walking", "none", "the posture controller"),
       num("record.rate", "Hz", pos, "100", "recorded samples per second (plus t = 0)"),

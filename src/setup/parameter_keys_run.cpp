@@ -1,6 +1,7 @@
 // The run's keys: duration, substep, solver, root, controller kind, recording, snapshots,
 // platform motion, guard, initial pose, excitations.
 #include <algorithm>
+#include <limits>
 
 #include "parameter_builder.hpp"
 #include "vibwalk/model/names.hpp"
@@ -122,12 +123,21 @@ void add_run_keys(Adder& add, Model& m, Scenario& s) {
       });
   add("test.sagittal_plane", "test.sagittal_plane", bool_of(s.sagittal_plane),
       bool_into(s.sagittal_plane));
+  // The hold's bounds: a number >= 0, or inf (unbounded, the default, as --list-keys shows it).
+  auto bound_into = [](double& ref, const std::string& pattern) -> Setter {
+    Setter number = number_into(ref, pattern);
+    return [&ref, number](const std::string& t) -> std::string {
+      if (t != "inf") return number(t);
+      ref = std::numeric_limits<double>::infinity();
+      return "";
+    };
+  };
   add("test.sagittal_plane.max_force", "test.sagittal_plane.max_force",
       number_of(s.sagittal_max_force),
-      number_into(s.sagittal_max_force, "test.sagittal_plane.max_force"));
+      bound_into(s.sagittal_max_force, "test.sagittal_plane.max_force"));
   add("test.sagittal_plane.max_torque", "test.sagittal_plane.max_torque",
       number_of(s.sagittal_max_torque),
-      number_into(s.sagittal_max_torque, "test.sagittal_plane.max_torque"));
+      bound_into(s.sagittal_max_torque, "test.sagittal_plane.max_torque"));
   add("record.rate", "record.rate", number_of(s.record.rate),
       number_into(s.record.rate, "record.rate"));
   add(
