@@ -6,7 +6,7 @@
      test.sagittal_plane.max_force and .max_torque) of 3 N / 3 N m and of 10 N / 0 N m.
      Measured reason: walking_converged.xml falls under these at 12.67 and 11.49 s at 0.25 ms
      (docs/walking.md, "Stages 26-31"). Measured 2026-12-18: 161 evaluations (806 runs) in
-     about 14 min on 2 threads; the first all-five walker in generation 3 (cost -155.77). Its
+     about 12 min on 2 threads; the first all-five walker in generation 3 (cost -155.77). Its
      best: models/scenarios/walking_probe.xml, whose header gives what it walks. -->
 <vibwalk_optimization name="walking_3d_converged_probe" version="1">
   <scenario file="../scenarios/walking_converged.xml" duration="20"/>

@@ -42,7 +42,8 @@
     </variant>
   </variants>
   <!-- a fall always worse; then the distance (-10 per m), and the targets: (speed -
-       1.25 m/s)^2 x 2000 and (cadence - 105 steps/min)^2 x 0.2 (issue 16's ranges' middles) -->
+       1.25 m/s)^2 x 2000 and (cadence - 105 steps/min)^2 x 0.2 (issue 16's ranges' middles; the weights make
+       1.1 m/s and 90 steps/min, the walkers' usual misses, cost the same: 45 each) -->
   <objective fall_cost="1e6">
     <term channel="com.x" stat="final" weight="-10"/>
     <term measure="walking.speed.mean" target="1.25" weight="2000"/>

@@ -2,7 +2,7 @@
 <!-- Tried, a trade, not kept (issue 17, stage 32): walking_converged.xml tuned to bear a
      small load on the pelvis. The 30 values of the best of
      models/optimizations/walking_3d_converged_probe.xml (161 evaluations, 806 runs, about
-     14 min on 2 threads, 2026-12-18), baked by scripts/walking/bake_best.py onto
+     12 min on 2 threads, 2026-12-18), baked by scripts/walking/bake_best.py onto
      walking_converged.xml (its 0.25 ms substep kept). Measured, 60 s at 0.25 ms, against
      walking_converged.xml: still, 5 mm 1 Hz, noise seeds 1 and 3, and dampers of 3 N / 3 N m
      and 10 N / 0 N m (the bounded hold) walk the minute (walking_converged.xml: the dampers

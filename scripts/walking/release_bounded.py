@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Release a planar walker into 3D through a bounded hold, one CMA-ES stage at a time.
 
-  release_bounded.py START.xml OUTDIR [--force 50] [--torque 25] [--factor 0.6] [--stages 8]
+  release_bounded.py START.xml OUTDIR [--force 50] [--torque 25] [--factor 0.8] [--stages 8]
                      [--generations 12] [--population 16] [--seed 27] [--workers W]
                      [--name walking_release]
 
@@ -119,7 +119,9 @@ def main():
     ap.add_argument("outdir")
     ap.add_argument("--force", type=float, default=50, help="the first stage's bound [N]")
     ap.add_argument("--torque", type=float, default=25, help="the first stage's bound [N m]")
-    ap.add_argument("--factor", type=float, default=0.6)
+    # 0.8: with 0.6, two stages from stage 28's best (20 N) at 12 N / 6 N m walked neither
+    # bound 20 s; at 0.8 stages 29-31 went on to 10.24 N (docs/walking.md, "Stages 26-31")
+    ap.add_argument("--factor", type=float, default=0.8)
     ap.add_argument("--stages", type=int, default=8)
     ap.add_argument("--generations", type=int, default=12)
     ap.add_argument("--population", type=int, default=16)
