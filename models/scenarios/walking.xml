@@ -49,6 +49,12 @@
        its minute, and walking_calf.xml at 44.7 s instead of 44.6 s: a tuned walker's fall
        time depends on rounding (docs/walking.md). -->
   <set key="simulation.factored_limits" value="false"/>
+  <!-- The packed solver iterations: the walkers were tuned with them. The row-space
+       iterations (simulation.row_space, the default: the same numbers up to rounding,
+       docs/performance.md "A tenth change") keep walking.xml, walking_converged.xml and
+       walking_planar_converged.xml walking 60 s (0.829, 0.798 and 1.139 m/s against 0.824,
+       0.798 and 1.139), but the walking study's fall times would move by rounding. -->
+  <set key="simulation.row_space" value="false"/>
   <set key="initial.root.vx" value="0.7491821818752853"/>
   <!-- The walking law (docs/walking.md gives each term and source): the built-in defaults,
        osim-rl params_2D.txt (sagittal) and params_3D_init.txt (frontal) mapped to physical

@@ -9,6 +9,7 @@ add_library(vibwalk_physics STATIC
   sparse_row_solver.cpp
   contact_rows.cpp
   limit_rows.cpp
+  row_space.cpp
   body_builder.cpp
   physics_world.cpp
   state_reader.cpp

@@ -207,6 +207,7 @@ void build_body(const Model& model, const PhysicsOptions& options, PhysicsWorld:
   impl.solver.set_deferred_body_update(options.deferred_body_update);
   impl.factored_contacts = options.sparse_rows && options.factored_contacts;
   impl.solver.set_factored_limits(options.factored_limits);
+  impl.solver.set_row_space(options.row_space);
   impl.world.addMultiBody(&mb);
 
   // --- collision groups: legs are the subtrees below hip_l and hip_r ---

@@ -19,11 +19,15 @@ void add_scaled_sse2(btScalar* __restrict out, const btScalar* __restrict in, in
   for (int i = 0; i < n; ++i) out[i] += in[i] * s;
 }
 using AddScaled = void (*)(btScalar* __restrict, const btScalar* __restrict, int, btScalar);
-const AddScaled add_scaled = [] {
+const AddScaled best_add_scaled = [] {
   __builtin_cpu_init();
   return __builtin_cpu_supports("avx2") ? add_scaled_avx2 : add_scaled_sse2;
 }();
 }  // namespace
+
+void detail::add_scaled(btScalar* out, const btScalar* in, int n, btScalar s) {
+  best_add_scaled(out, in, n, s);
+}
 
 btAlignedObjectArray<btMultiBodySolverConstraint>& SparseRowSolver::rows(int kind) {
   switch (kind) {
@@ -44,6 +48,7 @@ btScalar SparseRowSolver::solveGroupCacheFriendlySetup(
     btCollisionObject** bodies, int numBodies, btPersistentManifold** manifoldPtr, int numManifolds,
     btTypedConstraint** constraints, int numConstraints, const btContactSolverInfo& infoGlobal,
     btIDebugDraw* debugDrawer) {
+  in_row_space_ = false;
   const btScalar value = btMultiBodyConstraintSolver::solveGroupCacheFriendlySetup(
       bodies, numBodies, manifoldPtr, numManifolds, constraints, numConstraints, infoGlobal,
       debugDrawer);
@@ -111,6 +116,8 @@ btScalar SparseRowSolver::solveGroupCacheFriendlySetup(
       }
     }
   }
+  in_row_space_ = row_space_ && deferred_ && row_space_applies();
+  if (in_row_space_) build_row_space();
   return value;
 }
 
@@ -165,16 +172,16 @@ void SparseRowSolver::apply(const btMultiBodySolverConstraint& c, bool a, const 
   const int body = a ? c.m_solverBodyIdA : c.m_solverBodyIdB;
   if (s.packed >= 0) {
     const Packed& p = packed_[static_cast<size_t>(s.packed)];
-    add_scaled(&dv_[static_cast<size_t>(p.dv)], &unit_[static_cast<size_t>(s.unit)],
-               static_cast<int>(p.dofs.size()), impulse);
+    detail::add_scaled(&dv_[static_cast<size_t>(p.dv)], &unit_[static_cast<size_t>(s.unit)],
+                       static_cast<int>(p.dofs.size()), impulse);
     // The body's own velocity change on every dof, as btMultiBody::applyDeltaVeeMultiDof2
     // does it (its storage is Bullet's; the API hands it out read-only); deferred: in
     // solveGroupCacheFriendlyFinish.
     if (!deferred_) {
       btMultiBody* mb = a ? c.m_multiBodyA : c.m_multiBodyB;
-      add_scaled(const_cast<btScalar*>(mb->getDeltaVelocityVector()),
-                 &m_data.m_deltaVelocitiesUnitImpulse[a ? c.m_jacAindex : c.m_jacBindex],
-                 mb->getNumDofs() + 6, impulse);
+      detail::add_scaled(const_cast<btScalar*>(mb->getDeltaVelocityVector()),
+                         &m_data.m_deltaVelocitiesUnitImpulse[a ? c.m_jacAindex : c.m_jacBindex],
+                         mb->getNumDofs() + 6, impulse);
     }
   } else if (body >= 0 && s.packed != kImmovable) {
     btSolverBody& sb = m_tmpSolverBodyPool[body];
@@ -189,11 +196,22 @@ void SparseRowSolver::apply(const btMultiBodySolverConstraint& c, bool a, const 
 
 btScalar SparseRowSolver::impulse_change(const btMultiBodySolverConstraint& c, const Row& r) {
   btScalar d = c.m_rhs - btScalar(c.m_appliedImpulse) * c.m_cfm;
+  if (in_row_space_) return d - vel_[static_cast<size_t>(r.id)] * c.m_jacDiagABInv;
   const btScalar va = side_velocity(c, true, r.a);
   const btScalar vb = side_velocity(c, false, r.b);
   d -= va * c.m_jacDiagABInv;
   d -= vb * c.m_jacDiagABInv;
   return d;
+}
+
+void SparseRowSolver::apply_row(const btMultiBodySolverConstraint& c, const Row& r, btScalar d) {
+  if (!in_row_space_) {
+    apply(c, true, r.a, d);
+    apply(c, false, r.b, d);
+  } else if (d != 0) {  // a zero change adds +0 or -0 to each velocity: it moves none
+    detail::add_scaled(vel_.data(), &w_[static_cast<size_t>(r.id) * static_cast<size_t>(n_rows_)],
+                       n_rows_, d);
+  }
 }
 
 void SparseRowSolver::mark_updated(const btMultiBodySolverConstraint& c) {
@@ -213,8 +231,7 @@ btScalar SparseRowSolver::resolve_row(const btMultiBodySolverConstraint& c, cons
   } else {
     c.m_appliedImpulse = sum;
   }
-  apply(c, true, r.a, d);
-  apply(c, false, r.b, d);
+  apply_row(c, r, d);
   return d / c.m_jacDiagABInv;
 }
 
@@ -247,10 +264,8 @@ btScalar SparseRowSolver::resolve_cone(const btMultiBodySolverConstraint& cA, co
     cA.m_appliedImpulse = sumA;
     cB.m_appliedImpulse = sumB;
   }
-  apply(cA, true, rA.a, dA);
-  apply(cA, false, rA.b, dA);
-  apply(cB, true, rB.a, dB);
-  apply(cB, false, rB.b, dB);
+  apply_row(cA, rA, dA);
+  apply_row(cB, rB, dB);
   return dA / cA.m_jacDiagABInv + dB / cB.m_jacDiagABInv;
 }
 
@@ -348,6 +363,7 @@ btScalar SparseRowSolver::solveSingleIteration(int iteration, btCollisionObject*
 
 btScalar SparseRowSolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int numBodies,
                                                         const btContactSolverInfo& infoGlobal) {
+  if (in_row_space_) finish_row_space();
   if (sparse_)  // the packed velocity change back where Bullet keeps it
     for (const Packed& p : packed_)
       for (size_t k = 0; k < p.dofs.size(); ++k)
@@ -362,11 +378,13 @@ btScalar SparseRowSolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodi
         const btScalar d = btScalar(c.m_appliedImpulse) - start_[kind][static_cast<size_t>(k)];
         if (d == 0) continue;
         if (btMultiBody* a = c.m_multiBodyA)
-          add_scaled(const_cast<btScalar*>(a->getDeltaVelocityVector()),
-                     &m_data.m_deltaVelocitiesUnitImpulse[c.m_jacAindex], a->getNumDofs() + 6, d);
+          detail::add_scaled(const_cast<btScalar*>(a->getDeltaVelocityVector()),
+                             &m_data.m_deltaVelocitiesUnitImpulse[c.m_jacAindex],
+                             a->getNumDofs() + 6, d);
         if (btMultiBody* b = c.m_multiBodyB)
-          add_scaled(const_cast<btScalar*>(b->getDeltaVelocityVector()),
-                     &m_data.m_deltaVelocitiesUnitImpulse[c.m_jacBindex], b->getNumDofs() + 6, d);
+          detail::add_scaled(const_cast<btScalar*>(b->getDeltaVelocityVector()),
+                             &m_data.m_deltaVelocitiesUnitImpulse[c.m_jacBindex],
+                             b->getNumDofs() + 6, d);
       }
     }
   }

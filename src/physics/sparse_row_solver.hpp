@@ -19,6 +19,14 @@
 // row reads it, so only its rounding changes (set_deferred_body_update(false): Bullet's).
 // Everything else (the rows, their order, the clamping, the cone friction, the residual) is
 // btMultiBodyConstraintSolver's of Bullet 3.24, so a run gives the same numbers.
+//
+// With the row-space iterations (set_row_space, the default; row_space.cpp) the iterations
+// keep each row's velocity instead of the body's velocity change: the same Gauss-Seidel
+// sweeps on the rows' Delassus matrix W = J M^-1 J^T, made once a step. A row's update then
+// reads its own velocity and adds one column of W to all of them, where the packed path
+// dots the row's Jacobian with the velocity change and adds the row's response to it. The
+// same numbers in exact arithmetic; the sums' rounding differs (docs/performance.md, "A
+// tenth change").
 #pragma once
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
@@ -43,6 +51,12 @@ class SparseRowSolver : public btMultiBodyConstraintSolver {
   }
   /// true: with a factor, the revolute joint limits' rows too (limit_rows.cpp).
   void set_factored_limits(bool on) { factored_limits_ = on; }
+  /// true: with set_sparse and the deferred body update, the iterations on the rows'
+  /// Delassus matrix (above; row_space.cpp) whenever every row's sides are multibodies or
+  /// immovable bodies; otherwise, or false, the packed iterations.
+  void set_row_space(bool on) { row_space_ = on; }
+  /// Whether the last solve ran its iterations in row space (for the tests).
+  bool ran_row_space() const { return in_row_space_; }
 
  protected:
   btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int numBodies,
@@ -81,6 +95,7 @@ class SparseRowSolver : public btMultiBodyConstraintSolver {
   };
   struct Row {
     Side a, b;
+    int id = 0;  ///< the row's position in the row space (its column of w_)
   };
   static constexpr int kImmovable = -2;
   enum Kind { non_contact, normal, friction, torsional, spinning, kinds };
@@ -96,6 +111,16 @@ class SparseRowSolver : public btMultiBodyConstraintSolver {
   /// Unconstrained velocity error of a row: rhs - cfm applied - v_A jacDiagABInv - v_B ...
   btScalar impulse_change(const btMultiBodySolverConstraint& c, const Row& r);
   void mark_updated(const btMultiBodySolverConstraint& c);
+  /// An impulse change `d` on both sides of a row (in row space: the rows' velocities).
+  void apply_row(const btMultiBodySolverConstraint& c, const Row& r, btScalar d);
+
+  // row_space.cpp: the iterations on the Delassus matrix
+  /// Whether every side of every row is a packed multibody, an immovable body or none.
+  bool row_space_applies() const;
+  /// Numbers the rows and makes w_ and vel_ from the packed rows and velocity change.
+  void build_row_space();
+  /// The packed velocity change from the rows' impulse changes (before it is written back).
+  void finish_row_space();
   /// The packed side of a row's multibody `mb` (jacobian and unit-response offsets, first
   /// velocity entry), or an empty side.
   Side pack_side(const btMultiBody* mb, int jac, int start);
@@ -144,6 +169,21 @@ class SparseRowSolver : public btMultiBodyConstraintSolver {
   bool sparse_ = true;
   bool deferred_ = true;
   bool factored_limits_ = true;
+  bool row_space_ = true;
+  bool in_row_space_ = false;
+  /// Row space: the number of rows n, W column by column (w_[k * n + i]: row i's velocity
+  /// change per unit impulse on row k), and each row's velocity along it from the solver's
+  /// velocity change.
+  int n_rows_ = 0;
+  std::vector<btScalar> w_, vel_;
+  std::vector<btScalar> jd_, ud_;  ///< build_row_space's dense rows on one multibody
+  std::vector<char> on_;           ///< ... and which rows have a side on it
 };
+
+namespace detail {
+/// out[i] += in[i] * s, element by element (a product and a sum each, no fused multiply-add),
+/// four at once where the processor has AVX2.
+void add_scaled(btScalar* out, const btScalar* in, int n, btScalar s);
+}  // namespace detail
 
 }  // namespace vibwalk

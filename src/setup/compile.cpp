@@ -140,6 +140,7 @@ bool run_options(RunSetup& r, Diagnostics& diag) {
   if (s.mobility_interval) o.mobility_interval = *s.mobility_interval;
   o.factored_contacts = s.factored_contacts;
   o.factored_limits = s.factored_limits;
+  o.row_space = s.row_space;
   std::string error;
   const auto motion = make_platform_motion(s.platform, &error);
   if (!motion) {

@@ -96,6 +96,9 @@ std::vector<KeySpec> make_specs() {
       word("simulation.factored_limits", "true | false", "true",
            "with factored_contacts, the revolute joint limits' rows too; false: Bullet's own "
            "(docs/performance.md)"),
+      word("simulation.row_space", "true | false", "true",
+           "the solver's iterations on the rows' Delassus matrix; false: on the body's "
+           "velocity change, Bullet's numbers (docs/performance.md)"),
       num("guard.max_speed", "m/s", pos, "50", "divergence guard: a segment's speed"),
       num("guard.max_angular_speed", "rad/s", pos, "500",
           "divergence guard: a segment's angular speed"),

@@ -246,6 +246,7 @@ void add_run_keys(Adder& add, Model& m, Scenario& s) {
       bool_into(s.factored_contacts));
   add("simulation.factored_limits", "simulation.factored_limits", bool_of(s.factored_limits),
       bool_into(s.factored_limits));
+  add("simulation.row_space", "simulation.row_space", bool_of(s.row_space), bool_into(s.row_space));
   add("guard.max_speed", "guard.max_speed", number_of(s.guard.max_speed),
       number_into(s.guard.max_speed, "guard.max_speed"));
   add("guard.max_angular_speed", "guard.max_angular_speed", number_of(s.guard.max_angular_speed),

@@ -26,6 +26,7 @@ PhysicsOptions physics_options(const Model& model, const SimulationOptions& o) {
   p.deferred_body_update = o.deferred_body_update;
   p.factored_contacts = o.factored_contacts;
   p.factored_limits = o.factored_limits;
+  p.row_space = o.row_space;
   p.build_platform = o.build_platform;
   p.contact_stiffness = model.platform.contact_stiffness;
   p.contact_damping = model.platform.contact_damping;

@@ -3,7 +3,7 @@
 // rows (the unactuated body collapses onto the moving platform: foot, knee, hip and hand
 // contacts, joint-limit rows of both kinds), with the body's velocity change in Bullet's order
 // and Bullet's contact rows; the deferred body update and the factored contact rows (both
-// defaults) against that.
+// defaults) against that; the row-space iterations (the default) against the packed ones.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -21,13 +21,15 @@ using namespace vibwalk;
 namespace {
 
 std::vector<double> run(const Model& m, bool sparse, double duration, int* contacts_max,
-                        bool deferred = false, bool factored = false, bool limits = true) {
+                        bool deferred = false, bool factored = false, bool limits = true,
+                        bool row_space = false) {
   SimulationOptions o;
   o.platform_motion = PlatformMotion::sines({{0.02, 1.5, 0}, {0.005, 4.0, 30}});
   o.sparse_rows = sparse;
   o.deferred_body_update = deferred;
   o.factored_contacts = factored;
   o.factored_limits = limits;
+  o.row_space = row_space;
   Simulation sim(m, o);
   const StateChannels ch(m);
   std::vector<double> all, row;
@@ -128,6 +130,27 @@ TEST(SparseRows, FactoredLimitRowsFollowTheSameFallAsBulletsRows) {
   int contacts_on = 0, contacts_off = 0;
   const std::vector<double> a = run(*m, true, 0.5, &contacts_on, true, true, true);
   const std::vector<double> b = run(*m, true, 0.5, &contacts_off, true, true, false);
+  ASSERT_EQ(a.size(), b.size());
+  const double worst = com_and_sacrum_distance(*m, a, b);
+  EXPECT_LT(worst, 1e-4);
+  EXPECT_GT(worst, 0.0);  // not the same bits: the option is on
+  EXPECT_EQ(contacts_on, contacts_off);
+}
+
+TEST(SparseRows, RowSpaceIterationsFollowTheSameFallAsThePackedOnes) {
+  // PhysicsOptions::row_space: the iterations keep each row's velocity and update them with
+  // a column of the Delassus matrix J M^-1 J^T (row_space.cpp) instead of the packed
+  // velocity change; the same sweeps in exact arithmetic. Both runs take the contact and
+  // limit rows from the factor. Over the collapse's 0.5 s the COM and sacrum agree to
+  // 5.0e-14 (m, m/s; measured). The bound allows for a limit row made or not by rounding,
+  // which parted the factored limit rows' runs by 6.8e-6. W with its lower triangle left
+  // out (W_ki = 0 for k > i) parts them by 0.72 (checked).
+  Diagnostics diag;
+  const auto m = load_model(std::string(VIBWALK_SOURCE_DIR) + "/models/deleva_male.xml", diag);
+  ASSERT_TRUE(m) << diag.format();
+  int contacts_on = 0, contacts_off = 0;
+  const std::vector<double> a = run(*m, true, 0.5, &contacts_on, true, true, true, true);
+  const std::vector<double> b = run(*m, true, 0.5, &contacts_off, true, true, true, false);
   ASSERT_EQ(a.size(), b.size());
   const double worst = com_and_sacrum_distance(*m, a, b);
   EXPECT_LT(worst, 1e-4);

@@ -64,6 +64,12 @@ struct PhysicsOptions {
   /// (src/physics/limit_rows.cpp); the same numbers up to rounding (docs/performance.md,
   /// "A ninth change"). false: Bullet's own limit rows.
   bool factored_limits = true;
+  /// With sparse_rows and deferred_body_update: the solver's iterations keep each row's
+  /// velocity and update them through the rows' Delassus matrix J M^-1 J^T, made once a step
+  /// (src/physics/row_space.cpp), instead of the body's velocity change. The same sweeps in
+  /// exact arithmetic; the same numbers up to rounding (docs/performance.md, "A tenth
+  /// change"). false: the packed iterations, whose numbers are Bullet's.
+  bool row_space = true;
   double max_coordinate_velocity = 1e4;  ///< [rad/s] Bullet clamps joint rates beyond it
   /// Impulse bound of each joint-limit row and of the hold constraint [N m s].
   double max_limit_impulse = 1e4;

@@ -174,6 +174,8 @@ struct Scenario {
   bool factored_contacts = true;
   /// key simulation.factored_limits (PhysicsOptions::factored_limits)
   bool factored_limits = true;
+  /// key simulation.row_space (PhysicsOptions::row_space)
+  bool row_space = true;
   /// Posture controller: "none", "pd_posture" (PdPostureController with `control.pd`,
   /// targets = the initial pose, tone left to the excitations) or "reflex"
   /// (ReflexController with controller_reflex_params()).

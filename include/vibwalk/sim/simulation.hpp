@@ -42,6 +42,7 @@ struct SimulationOptions {
   bool deferred_body_update = true;      ///< PhysicsOptions::deferred_body_update
   bool factored_contacts = true;         ///< PhysicsOptions::factored_contacts
   bool factored_limits = true;           ///< PhysicsOptions::factored_limits
+  bool row_space = true;                 ///< PhysicsOptions::row_space
   /// The passive joint moments' mobility (PhysicsWorld::coordinate_mobility, 34 of
   /// Bullet's O(n) solves) is recomputed once every this many substeps and reused in
   /// between (1: every substep). It follows the pose, which moves little in a few ms, and

@@ -1,0 +1,133 @@
+// The solver's iterations in row space (SparseRowSolver::set_row_space): the same
+// Gauss-Seidel sweeps over the same rows, in the same order, with the same clamping and cone,
+// but each row's velocity along it is kept for every row instead of the body's velocity
+// change. A row k's impulse change d moves the velocity of every row i by W_ik d, where
+// W = J M^-1 J^T (Delassus) is made once when the rows are set up: W_ik is row i's Jacobian
+// dotted with row k's velocity change per unit impulse, over the packed dofs the two share.
+// Per update that is one contiguous column of n numbers (n rows, about 17 standing), where
+// the packed path dots about 13 Jacobian entries through an index and adds a response over
+// every packed dof (about 25).
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+
+#include <immintrin.h>
+
+#include "sparse_row_solver.hpp"
+
+namespace vibwalk {
+
+namespace {
+/// a . b over n entries, four partial sums at once where the processor has AVX2 (the
+/// order of the sums is this function's; W is made once a step, not in the iterations).
+__attribute__((target("avx2"))) btScalar dot_avx2(const btScalar* a, const btScalar* b, int n) {
+  __m256d acc = _mm256_setzero_pd();
+  int i = 0;
+  for (; i + 4 <= n; i += 4)
+    acc = _mm256_add_pd(acc, _mm256_mul_pd(_mm256_loadu_pd(a + i), _mm256_loadu_pd(b + i)));
+  alignas(32) btScalar part[4];
+  _mm256_store_pd(part, acc);
+  btScalar sum = (part[0] + part[1]) + (part[2] + part[3]);
+  for (; i < n; ++i) sum += a[i] * b[i];
+  return sum;
+}
+btScalar dot_plain(const btScalar* a, const btScalar* b, int n) {
+  btScalar part[4] = {0, 0, 0, 0};
+  int i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (int j = 0; j < 4; ++j) part[j] += a[i + j] * b[i + j];
+  btScalar sum = (part[0] + part[1]) + (part[2] + part[3]);
+  for (; i < n; ++i) sum += a[i] * b[i];
+  return sum;
+}
+using Dot = btScalar (*)(const btScalar*, const btScalar*, int);
+const Dot dot = [] {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2") ? dot_avx2 : dot_plain;
+}();
+}  // namespace
+
+bool SparseRowSolver::row_space_applies() const {
+  for (int kind = 0; kind < kinds; ++kind) {
+    const btAlignedObjectArray<btMultiBodySolverConstraint>& r =
+        const_cast<SparseRowSolver*>(this)->rows(kind);
+    for (int k = 0; k < r.size(); ++k) {
+      const Row& row = index_[kind][static_cast<size_t>(k)];
+      // A side on a solver body that impulses move (a dynamic rigid body) keeps its own
+      // velocity change, which only the packed path updates.
+      if (row.a.packed == -1 && r[k].m_solverBodyIdA >= 0) return false;
+      if (row.b.packed == -1 && r[k].m_solverBodyIdB >= 0) return false;
+    }
+  }
+  return true;
+}
+
+void SparseRowSolver::build_row_space() {
+  struct Ref {
+    const btMultiBodySolverConstraint* c;
+    Row* r;
+  };
+  std::vector<Ref> all;
+  for (int kind = 0; kind < kinds; ++kind) {
+    btAlignedObjectArray<btMultiBodySolverConstraint>& r = rows(kind);
+    for (int k = 0; k < r.size(); ++k) {
+      Row& row = index_[kind][static_cast<size_t>(k)];
+      row.id = static_cast<int>(all.size());
+      all.push_back({&r[k], &row});
+    }
+  }
+  const size_t n = all.size();
+  n_rows_ = static_cast<int>(n);
+  w_.assign(n * n, 0);
+  vel_.resize(n);
+  for (size_t i = 0; i < n; ++i)
+    vel_[i] =
+        side_velocity(*all[i].c, true, all[i].r->a) + side_velocity(*all[i].c, false, all[i].r->b);
+  // Per packed multibody: each row's Jacobian and response on it, dense over its packed
+  // dofs, then W_ik = J_i . (M^-1 J_k^T) for k >= i, and W_ki the same number (W is
+  // symmetric).
+  for (size_t p = 0; p < packed_.size(); ++p) {
+    const size_t np = packed_[p].dofs.size();
+    jd_.assign(n * np, 0);
+    ud_.assign(n * np, 0);
+    on_.assign(n, 0);
+    for (size_t i = 0; i < n; ++i)
+      for (const Side* s : {&all[i].r->a, &all[i].r->b}) {
+        if (s->packed != static_cast<int>(p)) continue;
+        on_[i] = 1;
+        for (int m = s->nz_begin; m < s->nz_end; ++m)
+          jd_[i * np + static_cast<size_t>(nz_pos_[static_cast<size_t>(m)])] +=
+              nz_jac_[static_cast<size_t>(m)];
+        const btScalar* unit = &unit_[static_cast<size_t>(s->unit)];
+        for (size_t d = 0; d < np; ++d) ud_[i * np + d] += unit[d];
+      }
+    for (size_t i = 0; i < n; ++i) {
+      if (!on_[i]) continue;
+      for (size_t k = i; k < n; ++k) {
+        if (!on_[k]) continue;
+        const btScalar w = dot(&jd_[i * np], &ud_[k * np], static_cast<int>(np));
+        w_[k * n + i] += w;
+        if (k != i) w_[i * n + k] += w;
+      }
+    }
+  }
+}
+
+void SparseRowSolver::finish_row_space() {
+  // The velocity change the packed path would hold: its start plus each row's impulse change
+  // times its response (the same sum, summed by row instead of by update).
+  for (int kind = 0; kind < kinds; ++kind) {
+    btAlignedObjectArray<btMultiBodySolverConstraint>& r = rows(kind);
+    for (int k = 0; k < r.size(); ++k) {
+      const btScalar d = btScalar(r[k].m_appliedImpulse) - start_[kind][static_cast<size_t>(k)];
+      if (d == 0) continue;
+      const Row& row = index_[kind][static_cast<size_t>(k)];
+      for (const Side* s : {&row.a, &row.b}) {
+        if (s->packed < 0) continue;
+        const Packed& p = packed_[static_cast<size_t>(s->packed)];
+        detail::add_scaled(&dv_[static_cast<size_t>(p.dv)], &unit_[static_cast<size_t>(s->unit)],
+                           static_cast<int>(p.dofs.size()), d);
+      }
+    }
+  }
+}
+
+}  // namespace vibwalk
