@@ -10,6 +10,7 @@ add_library(vibwalk_physics STATIC
   contact_rows.cpp
   limit_rows.cpp
   row_space.cpp
+  row_space_sweep.cpp
   body_builder.cpp
   physics_world.cpp
   state_reader.cpp

@@ -113,17 +113,27 @@ bool MultibodyInertia::factor(const btMultiBody& mb) {
       for (int j = i; j >= 0; j = up(j)) m_(i, j) -= m_(k, i) * m_(k, j);
   }
   // X = L^-1, row by row from the root: L_kk X_kj = delta_kj - sum over m on k's way to
-  // the root of L_km X_mj; X_mj is nonzero only for j on m's way.
+  // the root of L_km X_mj; X_mj is nonzero only for j on m's way. Each row is also kept
+  // packed along k's way to the root, in that order (response() walks it).
   l_inverse_.resize(en, en);
+  chain_begin_.resize(n + 1);
+  chain_dof_.resize(0);
+  chain_x_.resize(0);
   for (int k = 0; k < static_cast<int>(n); ++k) {
+    chain_begin_[static_cast<size_t>(k)] = static_cast<int>(chain_dof_.size());
     const double lkk = m_(k, k);
     l_inverse_(k, k) = 1.0 / lkk;
+    chain_dof_.push_back(k);
+    chain_x_.push_back(l_inverse_(k, k));
     for (int j = up(k); j >= 0; j = up(j)) {
       double sum = 0;
       for (int mm = up(k); mm >= j; mm = up(mm)) sum += m_(k, mm) * l_inverse_(mm, j);
       l_inverse_(k, j) = -sum / lkk;
+      chain_dof_.push_back(j);
+      chain_x_.push_back(l_inverse_(k, j));
     }
   }
+  chain_begin_[n] = static_cast<int>(chain_dof_.size());
   return true;
 }
 
@@ -160,17 +170,20 @@ void MultibodyInertia::response(const double* jac, double* out) const {
   for (int k = 0; k < joints; ++k) rhs_[base_dofs_ + k] = jac[6 + k];
   // M'^-1 = X X^T with X = L^-1: first y = X^T rhs (y_m sums the dofs k whose way to the
   // root passes m), then out = X y (over the dofs on each dof's way to the root).
+  // (Both walk the packed chains: the same products and sums in the same order.)
   mid_.setZero();
+  const int* begin = chain_begin_.data();
+  const int* dof = chain_dof_.data();
+  const double* x = chain_x_.data();
+  double* mid = mid_.data();
   for (int k = 0; k < n; ++k) {
     const double r = rhs_[k];
     if (r == 0) continue;
-    for (int m = k; m >= 0; m = parent_dof_[static_cast<size_t>(m)])
-      mid_[m] += l_inverse_(k, m) * r;
+    for (int t = begin[k]; t < begin[k + 1]; ++t) mid[dof[t]] += x[t] * r;
   }
   for (int a = 0; a < n; ++a) {
     double sum = 0;
-    for (int m = a; m >= 0; m = parent_dof_[static_cast<size_t>(m)])
-      sum += l_inverse_(a, m) * mid_[m];
+    for (int t = begin[a]; t < begin[a + 1]; ++t) sum += x[t] * mid[dof[t]];
     rhs_[a] = sum;
   }
   if (base_dofs_ == 6) {

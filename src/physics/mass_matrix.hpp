@@ -50,6 +50,11 @@ class MultibodyInertia {
   Eigen::MatrixXd m_;
   Eigen::MatrixXd l_inverse_;          ///< L^-1 (lower triangular, the same pattern as L)
   mutable Eigen::VectorXd rhs_, mid_;  ///< response()'s scratch, sized once
+  /// L^-1 row by row along each dof's way to the root, for response(): dof k's entries are
+  /// [chain_begin_[k], chain_begin_[k + 1]), k first, then each dof before it to the root,
+  /// with chain_x_ = L^-1 (k, m) and chain_dof_ = m (the order parent_dof_ walks).
+  std::vector<int> chain_begin_, chain_dof_;
+  std::vector<double> chain_x_;
 };
 
 }  // namespace vibwalk

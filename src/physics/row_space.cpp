@@ -11,6 +11,8 @@
 
 #include <immintrin.h>
 
+#include <algorithm>
+
 #include "sparse_row_solver.hpp"
 
 namespace vibwalk {
@@ -76,6 +78,7 @@ void SparseRowSolver::build_row_space() {
   }
   const size_t n = all.size();
   n_rows_ = static_cast<int>(n);
+  make_sweep();
   w_.assign(n * n, 0);
   vel_.resize(n);
   for (size_t i = 0; i < n; ++i)
@@ -109,6 +112,66 @@ void SparseRowSolver::build_row_space() {
       }
     }
   }
+}
+
+void SparseRowSolver::make_sweep() {
+  const size_t n = static_cast<size_t>(n_rows_);
+  sweep_rows_.resize(n);
+  by_id_.resize(n);
+  touched_.clear();
+  sweep_.non_contact.clear();
+  sweep_.normal.clear();
+  sweep_.spinning.clear();
+  sweep_.torsional.clear();
+  sweep_.friction.clear();
+  for (int kind = 0; kind < kinds; ++kind) {
+    btAlignedObjectArray<btMultiBodySolverConstraint>& r = rows(kind);
+    const std::vector<Row>& index = index_[kind];
+    for (int k = 0; k < r.size(); ++k) {
+      btMultiBodySolverConstraint& c = r[k];
+      const int id = index[static_cast<size_t>(k)].id;
+      const bool on_normal = kind == friction || kind == torsional || kind == spinning;
+      const int normal_id =
+          on_normal ? index_[normal][static_cast<size_t>(c.m_frictionIndex)].id : -1;
+      sweep_rows_[static_cast<size_t>(id)] = {c.m_rhs,          c.m_cfm,
+                                              c.m_jacDiagABInv, c.m_lowerLimit,
+                                              c.m_upperLimit,   btScalar(c.m_appliedImpulse),
+                                              c.m_friction,     normal_id};
+      by_id_[static_cast<size_t>(id)] = &c;
+      for (btMultiBody* mb : {c.m_multiBodyA, c.m_multiBodyB})
+        if (mb && std::find(touched_.begin(), touched_.end(), mb) == touched_.end())
+          touched_.push_back(mb);
+      if (kind == non_contact) sweep_.non_contact.push_back(id);
+      if (kind == normal) sweep_.normal.push_back(id);
+      if (kind == spinning) sweep_.spinning.push_back(id);
+    }
+    // Bullet takes the torsional and friction rows two by two (a pair's rows follow each
+    // other; a pair naming two normals is skipped).
+    if (kind == torsional || kind == friction)
+      for (int k = 0; k + 1 < r.size(); k += 2)
+        (kind == torsional ? sweep_.torsional : sweep_.friction)
+            .push_back({index[static_cast<size_t>(k)].id, index[static_cast<size_t>(k + 1)].id,
+                        r[k].m_frictionIndex == r[k + 1].m_frictionIndex});
+  }
+  sweep_.n = n_rows_;
+  sweep_.rows = sweep_rows_.data();
+}
+
+btScalar SparseRowSolver::sweep_row_space(int iteration, const btContactSolverInfo& infoGlobal) {
+  sweep_.w = w_.data();
+  sweep_.vel = vel_.data();
+  const btScalar residual =
+      sweep_iteration(sweep_, iteration < infoGlobal.m_numIterations, (iteration & 1) != 0,
+                      infoGlobal.m_numNonContactInnerIterations);
+  for (size_t id = 0; id < by_id_.size(); ++id) {
+    btMultiBodySolverConstraint& c = *by_id_[id];
+    const SweepRow& r = sweep_rows_[id];
+    c.m_appliedImpulse = r.lambda;
+    c.m_lowerLimit = r.lo;
+    c.m_upperLimit = r.hi;
+  }
+  for (btMultiBody* mb : touched_) mb->setPosUpdated(false);
+  return residual;
 }
 
 void SparseRowSolver::finish_row_space() {

@@ -285,6 +285,9 @@ btScalar SparseRowSolver::solveSingleIteration(int iteration, btCollisionObject*
   btScalar residual = btSequentialImpulseConstraintSolver::solveSingleIteration(
       iteration, bodies, numBodies, manifoldPtr, numManifolds, constraints, numConstraints,
       infoGlobal, debugDrawer);
+  const bool cone = infoGlobal.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS &&
+                    (infoGlobal.m_solverMode & SOLVER_DISABLE_IMPLICIT_CONE_FRICTION) == 0;
+  if (in_row_space_ && cone) return btMax(residual, sweep_row_space(iteration, infoGlobal));
   const bool within = iteration < infoGlobal.m_numIterations;
   btAlignedObjectArray<btMultiBodySolverConstraint>& nc = rows(non_contact);
   btScalar non_contact_residual = 0;

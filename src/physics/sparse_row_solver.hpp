@@ -33,6 +33,8 @@
 
 #include <vector>
 
+#include "row_space_sweep.hpp"
+
 namespace vibwalk {
 
 class MultibodyInertia;
@@ -121,6 +123,11 @@ class SparseRowSolver : public btMultiBodyConstraintSolver {
   void build_row_space();
   /// The packed velocity change from the rows' impulse changes (before it is written back).
   void finish_row_space();
+  /// Fills sweep_ from the rows (after build_row_space numbers them).
+  void make_sweep();
+  /// One iteration in row space over sweep_ (row_space_sweep.cpp), its impulses and limits
+  /// written back to the rows; the largest squared residual.
+  btScalar sweep_row_space(int iteration, const btContactSolverInfo& infoGlobal);
   /// The packed side of a row's multibody `mb` (jacobian and unit-response offsets, first
   /// velocity entry), or an empty side.
   Side pack_side(const btMultiBody* mb, int jac, int start);
@@ -178,6 +185,12 @@ class SparseRowSolver : public btMultiBodyConstraintSolver {
   std::vector<btScalar> w_, vel_;
   std::vector<btScalar> jd_, ud_;  ///< build_row_space's dense rows on one multibody
   std::vector<char> on_;           ///< ... and which rows have a side on it
+  /// The iterations' flat copy of the rows (row_space_sweep.hpp), the rows by id, and the
+  /// multibodies they touch.
+  Sweep sweep_;
+  std::vector<SweepRow> sweep_rows_;
+  std::vector<btMultiBodySolverConstraint*> by_id_;
+  std::vector<btMultiBody*> touched_;
 };
 
 namespace detail {
