@@ -44,27 +44,7 @@ inline __attribute__((always_inline)) btScalar resolve_cone(Sweep& s, int ka, in
   const btScalar sum_b = b.lambda + db;
   btScalar da = change(s, ka);
   const btScalar sum_a = a.lambda + da;
-  if (sum_a * sum_a + sum_b * sum_b >= a.lo * b.lo) {
-    const btScalar angle = std::atan2(sum_a, sum_b);
-    const btScalar clip_a = std::fabs(a.lo * std::sin(angle));
-    const btScalar clip_b = std::fabs(b.lo * std::cos(angle));
-    auto clip = [](SweepRow& r, btScalar sum, btScalar lim, btScalar& d) {
-      if (sum < -lim) {
-        d = -lim - r.lambda;
-        r.lambda = -lim;
-      } else if (sum > lim) {
-        d = lim - r.lambda;
-        r.lambda = lim;
-      } else {
-        r.lambda = sum;
-      }
-    };
-    clip(a, sum_a, clip_a, da);
-    clip(b, sum_b, clip_b, db);
-  } else {
-    a.lambda = sum_a;
-    b.lambda = sum_b;
-  }
+  cone_clip(a.lambda, b.lambda, a.lo, b.lo, sum_a, sum_b, da, db);
   if (da != 0) add_column(s, ka, da);
   if (db != 0) add_column(s, kb, db);
   return da / a.inv + db / b.inv;

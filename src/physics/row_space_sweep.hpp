@@ -6,9 +6,42 @@
 
 #include <LinearMath/btScalar.h>
 
+#include <cmath>
+
 #include <vector>
 
 namespace vibwalk {
+
+/// Bullet 3.24's friction cone for a pair of friction rows (btMultiBodyConstraintSolver's
+/// resolveConeFrictionConstraintRows): with their impulses' unclamped sums outside the circle
+/// of the rows' lower limits (-mu N), each is clipped to that circle's extent along its
+/// direction; the impulses `a`, `b` get their new values and `da`, `db` the changes applied.
+/// Both the packed and the row-space iterations take it, so they clip alike.
+template <class Impulse>
+inline void cone_clip(Impulse& a, Impulse& b, btScalar lo_a, btScalar lo_b, btScalar sum_a,
+                      btScalar sum_b, btScalar& da, btScalar& db) {
+  if (sum_a * sum_a + sum_b * sum_b >= lo_a * lo_b) {
+    const btScalar angle = std::atan2(sum_a, sum_b);
+    const btScalar clip_a = std::fabs(lo_a * std::sin(angle));
+    const btScalar clip_b = std::fabs(lo_b * std::cos(angle));
+    auto clip = [](Impulse& lambda, btScalar sum, btScalar lim, btScalar& d) {
+      if (sum < -lim) {
+        d = -lim - lambda;
+        lambda = -lim;
+      } else if (sum > lim) {
+        d = lim - lambda;
+        lambda = lim;
+      } else {
+        lambda = sum;
+      }
+    };
+    clip(a, sum_a, clip_a, da);
+    clip(b, sum_b, clip_b, db);
+  } else {
+    a = sum_a;
+    b = sum_b;
+  }
+}
 
 /// A row's numbers for the iterations: btMultiBodySolverConstraint's m_rhs, m_cfm,
 /// m_jacDiagABInv, m_lowerLimit, m_upperLimit, m_appliedImpulse and m_friction, and for a

@@ -243,27 +243,8 @@ btScalar SparseRowSolver::resolve_cone(const btMultiBodySolverConstraint& cA, co
   const btScalar sumB = btScalar(cB.m_appliedImpulse) + dB;
   btScalar dA = impulse_change(cA, rA);
   const btScalar sumA = btScalar(cA.m_appliedImpulse) + dA;
-  if (sumA * sumA + sumB * sumB >= cA.m_lowerLimit * cB.m_lowerLimit) {
-    const btScalar angle = std::atan2(sumA, sumB);
-    const btScalar clipA = std::fabs(cA.m_lowerLimit * std::sin(angle));
-    const btScalar clipB = std::fabs(cB.m_lowerLimit * std::cos(angle));
-    auto clip = [](const btMultiBodySolverConstraint& c, btScalar sum, btScalar lim, btScalar& d) {
-      if (sum < -lim) {
-        d = -lim - c.m_appliedImpulse;
-        c.m_appliedImpulse = -lim;
-      } else if (sum > lim) {
-        d = lim - c.m_appliedImpulse;
-        c.m_appliedImpulse = lim;
-      } else {
-        c.m_appliedImpulse = sum;
-      }
-    };
-    clip(cA, sumA, clipA, dA);
-    clip(cB, sumB, clipB, dB);
-  } else {
-    cA.m_appliedImpulse = sumA;
-    cB.m_appliedImpulse = sumB;
-  }
+  cone_clip(cA.m_appliedImpulse, cB.m_appliedImpulse, cA.m_lowerLimit, cB.m_lowerLimit, sumA, sumB,
+            dA, dB);
   apply_row(cA, rA, dA);
   apply_row(cB, rB, dB);
   return dA / cA.m_jacDiagABInv + dB / cB.m_jacDiagABInv;
