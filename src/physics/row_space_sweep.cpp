@@ -23,16 +23,7 @@ inline __attribute__((always_inline)) btScalar change(const Sweep& s, int k) {
 inline __attribute__((always_inline)) btScalar resolve(Sweep& s, int k) {
   SweepRow& r = s.rows[k];
   btScalar d = change(s, k);
-  const btScalar sum = r.lambda + d;
-  if (sum < r.lo) {
-    d = r.lo - r.lambda;
-    r.lambda = r.lo;
-  } else if (sum > r.hi) {
-    d = r.hi - r.lambda;
-    r.lambda = r.hi;
-  } else {
-    r.lambda = sum;
-  }
+  clamp_impulse(r.lambda, r.lo, r.hi, d);
   if (d != 0) add_column(s, k, d);
   return d / r.inv;
 }

@@ -12,6 +12,22 @@
 
 namespace vibwalk {
 
+/// Bullet 3.24's clamp of a row's impulse (resolveSingleConstraintRowGeneric): the impulse
+/// `lambda` plus its change `d` kept within [lo, hi]; `d` becomes the change applied.
+template <class Impulse>
+inline void clamp_impulse(Impulse& lambda, btScalar lo, btScalar hi, btScalar& d) {
+  const btScalar sum = btScalar(lambda) + d;
+  if (sum < lo) {
+    d = lo - lambda;
+    lambda = lo;
+  } else if (sum > hi) {
+    d = hi - lambda;
+    lambda = hi;
+  } else {
+    lambda = sum;
+  }
+}
+
 /// Bullet 3.24's friction cone for a pair of friction rows (btMultiBodyConstraintSolver's
 /// resolveConeFrictionConstraintRows): with their impulses' unclamped sums outside the circle
 /// of the rows' lower limits (-mu N), each is clipped to that circle's extent along its

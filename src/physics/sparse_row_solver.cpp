@@ -221,16 +221,7 @@ void SparseRowSolver::mark_updated(const btMultiBodySolverConstraint& c) {
 
 btScalar SparseRowSolver::resolve_row(const btMultiBodySolverConstraint& c, const Row& r) {
   btScalar d = impulse_change(c, r);
-  const btScalar sum = btScalar(c.m_appliedImpulse) + d;
-  if (sum < c.m_lowerLimit) {
-    d = c.m_lowerLimit - c.m_appliedImpulse;
-    c.m_appliedImpulse = c.m_lowerLimit;
-  } else if (sum > c.m_upperLimit) {
-    d = c.m_upperLimit - c.m_appliedImpulse;
-    c.m_appliedImpulse = c.m_upperLimit;
-  } else {
-    c.m_appliedImpulse = sum;
-  }
+  clamp_impulse(c.m_appliedImpulse, c.m_lowerLimit, c.m_upperLimit, d);
   apply_row(c, r, d);
   return d / c.m_jacDiagABInv;
 }
