@@ -228,6 +228,18 @@ void PhysicsWorld::step(double h) {
     // coordinate_mobility factored in this generation, or a new factor.
     impl.solver.set_factor(current_factor(impl) ? &impl.inertia : nullptr, impl.body.get());
   }
+  // A joint limit makes rows only while it is violated, and Bullet writes a row's impulse
+  // back to its constraint only when the row exists: without this, a limit that acted once
+  // kept reporting its last impulse (the default scenario's left knee read 14.7 N m for the
+  // whole run after its first step). Its impulses start each step at 0; no row reads them
+  // (the solver starts every limit row at 0), so the motion is the same.
+  for (const JointMap& jm : impl.joints) {
+    for (btMultiBodyJointLimitConstraint* limit : jm.limits)
+      for (int r = 0; r < limit->getNumRows(); ++r) limit->internalSetAppliedImpulse(r, 0);
+    if (jm.ball_limit)
+      for (int r = 0; r < jm.ball_limit->getNumRows(); ++r)
+        jm.ball_limit->internalSetAppliedImpulse(r, 0);
+  }
   impl_->world.stepSimulation(h, 0, h);
   impl.solver.set_factor(nullptr, nullptr);
   impl_->stepped = true;

@@ -141,3 +141,46 @@ TEST(FullModel, CollapsesWithoutStiffnessAndNeverHoldsNaN) {
   EXPECT_LT(sim.state().com_W.y(), 0.5 * com_y0);
   EXPECT_LT(sim.state().com_v_W.norm(), 0.5);
 }
+
+TEST(FullModel, AJointLimitWithoutARowReadsNoTorque) {
+  // A revolute limit makes its rows at the start of a step, only while its coordinate is at
+  // or beyond a bound, and Bullet writes a row's impulse back only when the row exists. The
+  // limit torque read after a step that started strictly inside the bounds must be 0: before
+  // the impulses were reset each step, the default scenario's left knee kept reading the
+  // 14.7 N m of its first step for the whole run. The unactuated body collapses onto the
+  // platform, so limits come and go (checked: rows act, and stop acting, on several joints).
+  const Model* m = &deleva();
+  Simulation sim(*m, SimulationOptions{});
+  std::vector<std::vector<double>> before(m->joints.size());
+  int checked = 0, acting = 0;
+  auto angles = [&] {
+    for (size_t j = 0; j < m->joints.size(); ++j) {
+      before[j].clear();
+      for (const CoordinateState& c : sim.state().joints[j]) before[j].push_back(c.angle);
+    }
+  };
+  angles();
+  while (sim.time() < 1.0) {
+    ASSERT_TRUE(sim.step()) << sim.stop_message();
+    for (size_t j = 0; j < m->joints.size(); ++j) {
+      const Joint& joint = m->joints[j];
+      if (joint.dof() == 0 || joint.dof() > 2) continue;  // ball joints: CoordinateLimit
+      for (size_t i = 0; i < joint.coords.size(); ++i) {
+        const double lo = joint.coords[i].lo_deg * M_PI / 180,
+                     hi = joint.coords[i].hi_deg * M_PI / 180;
+        const double q = before[j][i];
+        const double torque = sim.state().joints[j][i].torque_limit;
+        if (q > lo && q < hi) {
+          EXPECT_EQ(torque, 0.0) << joint.name << "." << joint.coords[i].name
+                                 << " at t = " << sim.time() << " s, angle " << q << " rad";
+          ++checked;
+        } else if (torque != 0) {
+          ++acting;
+        }
+      }
+    }
+    angles();
+  }
+  EXPECT_GT(checked, 1000);
+  EXPECT_GT(acting, 10);
+}
