@@ -189,7 +189,16 @@ void SparseRowSolver::setup_multibody_side(btMultiBodySolverConstraint& row, btM
   btScalar* jac = &m_data.m_jacobians[jac_index];
   mb.fillContactJacobianMultiDof(link, point, a ? axis : -axis, jac, m_data.scratch_r,
                                  m_data.scratch_v, m_data.scratch_m);
-  row_response(mb, jac, &m_data.m_deltaVelocitiesUnitImpulse[jac_index]);
+  if (half_setup_ && &mb == factored_body_) {
+    // The response's first half only (row_space.cpp): the iterations in row space need
+    // nothing else; complete_halves() makes the response if they cannot run.
+    half_y_.resize(m_data.m_jacobians.size());
+    half_has_.resize(m_data.m_jacobians.size());
+    factor_->half_response(jac, &half_y_[static_cast<size_t>(jac_index)]);
+    half_has_[static_cast<size_t>(jac_index)] = 1;
+  } else {
+    row_response(mb, jac, &m_data.m_deltaVelocitiesUnitImpulse[jac_index]);
+  }
 }
 
 void SparseRowSolver::setup_contact_row(btMultiBodySolverConstraint& row,
@@ -263,13 +272,22 @@ void SparseRowSolver::setup_contact_row(btMultiBodySolverConstraint& row,
             : btVector3(0, 0, 0);
 
   {
+    // j M^-1 j^T: with the first half y only, y . y (the same number up to rounding).
     btScalar denom0 = 0, denom1 = 0;
-    if (mbA)
+    auto half_of = [&](int jac_index) -> const btScalar* {
+      const size_t i = static_cast<size_t>(jac_index);
+      return i < half_has_.size() && half_has_[i] ? &half_y_[i] : nullptr;
+    };
+    if (const btScalar* y = mbA ? half_of(row.m_jacAindex) : nullptr)
+      add_products(denom0, y, y, factor_->dofs());
+    else if (mbA)
       add_products(denom0, &m_data.m_jacobians[row.m_jacAindex],
                    &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex], mbA->getNumDofs() + 6);
     else if (rb0)
       denom0 = rb0->getInvMass() + contactNormal.dot(row.m_angularComponentA.cross(rel_pos1));
-    if (mbB)
+    if (const btScalar* y = mbB ? half_of(row.m_jacBindex) : nullptr)
+      add_products(denom1, y, y, factor_->dofs());
+    else if (mbB)
       add_products(denom1, &m_data.m_jacobians[row.m_jacBindex],
                    &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacBindex], mbB->getNumDofs() + 6);
     else if (rb1)

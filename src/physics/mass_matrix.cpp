@@ -154,36 +154,50 @@ Eigen::Matrix3d MultibodyInertia::inverse_block(int offset, int count) const {
 }
 
 void MultibodyInertia::response(const double* jac, double* out) const {
+  mid_.resize(static_cast<Eigen::Index>(parent_dof_.size()));
+  half_response(jac, mid_.data());
+  response_from_half(mid_.data(), out);
+}
+
+void MultibodyInertia::half_response(const double* jac, double* y) const {
   const int n = static_cast<int>(parent_dof_.size());
   const int joints = n - base_dofs_;
   rhs_.resize(n);
-  mid_.resize(n);
   // The factor's base dofs are the base's spatial motion at the world origin, (w, v_O) with
   // v_O = v_c + c x w (c the base COM); Bullet's are (w, v_c). With u' = T u, M = T^T M' T,
-  // so M^-1 j = T^-1 M'^-1 T^-T j: the torque part gains c x f, and the answer's velocity
-  // part loses c x (the angular part).
+  // so M^-1 j = T^-1 M'^-1 T^-T j: the torque part gains c x f (here), and the answer's
+  // velocity part loses c x (the angular part; response_from_half).
   if (base_dofs_ == 6) {
     const Eigen::Vector3d t(jac[0], jac[1], jac[2]), f(jac[3], jac[4], jac[5]);
     rhs_.head<3>() = t + com_[0].cross(f);
     rhs_.segment<3>(3) = f;
   }
   for (int k = 0; k < joints; ++k) rhs_[base_dofs_ + k] = jac[6 + k];
-  // M'^-1 = X X^T with X = L^-1: first y = X^T rhs (y_m sums the dofs k whose way to the
-  // root passes m), then out = X y (over the dofs on each dof's way to the root).
-  // (Both walk the packed chains: the same products and sums in the same order.)
-  mid_.setZero();
+  // M'^-1 = X X^T with X = L^-1: y = X^T rhs (y_m sums the dofs k whose way to the root
+  // passes m; the packed chains, in parent_dof_'s order).
+  for (int m = 0; m < n; ++m) y[m] = 0;
   const int* begin = chain_begin_.data();
   const int* dof = chain_dof_.data();
   const double* x = chain_x_.data();
-  double* mid = mid_.data();
   for (int k = 0; k < n; ++k) {
     const double r = rhs_[k];
     if (r == 0) continue;
-    for (int t = begin[k]; t < begin[k + 1]; ++t) mid[dof[t]] += x[t] * r;
+    for (int t = begin[k]; t < begin[k + 1]; ++t) y[dof[t]] += x[t] * r;
   }
+}
+
+void MultibodyInertia::response_from_half(const double* y, double* out) const {
+  const int n = static_cast<int>(parent_dof_.size());
+  const int joints = n - base_dofs_;
+  rhs_.resize(n);
+  // out = X y (over the dofs on each dof's way to the root), then back to Bullet's base
+  // coordinates.
+  const int* begin = chain_begin_.data();
+  const int* dof = chain_dof_.data();
+  const double* x = chain_x_.data();
   for (int a = 0; a < n; ++a) {
     double sum = 0;
-    for (int t = begin[a]; t < begin[a + 1]; ++t) sum += x[t] * mid[dof[t]];
+    for (int t = begin[a]; t < begin[a + 1]; ++t) sum += x[t] * y[dof[t]];
     rhs_[a] = sum;
   }
   if (base_dofs_ == 6) {

@@ -31,6 +31,13 @@ class MultibodyInertia {
   /// the factor instead of an articulated-body pass. `jac` and `out` have 6 + dofs entries
   /// (a fixed base's first six are ignored and set to 0). After factor().
   void response(const double* jac, double* out) const;
+  /// The first half of response(): y = L^-T T^-T j, with M = T^T L^T L T (T the base's change
+  /// of coordinates), so that j_a^T M^-1 j_b = y_a . y_b. `y` has dofs() entries.
+  void half_response(const double* jac, double* y) const;
+  /// The second half: M^-1 j = T^-1 L^-1 y, in Bullet's coordinates as response() gives it.
+  void response_from_half(const double* y, double* out) const;
+  /// The factor's size: a floating base's 6 and the joints' dofs.
+  int dofs() const { return static_cast<int>(parent_dof_.size()); }
 
  private:
   using Vec6 = Eigen::Matrix<double, 6, 1>;

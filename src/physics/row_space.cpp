@@ -13,6 +13,7 @@
 
 #include <algorithm>
 
+#include "mass_matrix.hpp"
 #include "sparse_row_solver.hpp"
 
 namespace vibwalk {
@@ -62,6 +63,34 @@ bool SparseRowSolver::row_space_applies() const {
   return true;
 }
 
+bool SparseRowSolver::row_space_applies_to_factored() const {
+  auto* self = const_cast<SparseRowSolver*>(this);
+  for (int kind = 0; kind < kinds; ++kind) {
+    btAlignedObjectArray<btMultiBodySolverConstraint>& r = self->rows(kind);
+    for (int k = 0; k < r.size(); ++k) {
+      const btMultiBodySolverConstraint& c = r[k];
+      for (bool a : {true, false}) {
+        const btMultiBody* mb = a ? c.m_multiBodyA : c.m_multiBodyB;
+        const int body = a ? c.m_solverBodyIdA : c.m_solverBodyIdB;
+        if (mb) {
+          if (mb != factored_body_) return false;
+        } else if (body >= 0 && !immovable(self->m_tmpSolverBodyPool[body],
+                                           a ? c.m_angularComponentA : c.m_angularComponentB)) {
+          return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
+void SparseRowSolver::complete_halves() {
+  for (size_t i = 0; i < half_has_.size(); ++i)
+    if (half_has_[i])
+      factor_->response_from_half(&half_y_[i],
+                                  &m_data.m_deltaVelocitiesUnitImpulse[static_cast<int>(i)]);
+}
+
 void SparseRowSolver::build_row_space() {
   struct Ref {
     const btMultiBodySolverConstraint* c;
@@ -84,6 +113,33 @@ void SparseRowSolver::build_row_space() {
   for (size_t i = 0; i < n; ++i)
     vel_[i] =
         side_velocity(*all[i].c, true, all[i].r->a) + side_velocity(*all[i].c, false, all[i].r->b);
+  if (in_half_) {
+    // W_ik = y_i . y_k with y = L^-T T^-T j (MultibodyInertia::half_response): each row's
+    // first halves (both sides, summed), then the dots, k >= i, mirrored.
+    const size_t nf = static_cast<size_t>(factor_->dofs());
+    y_rows_.assign(n * nf, 0);
+    z_.resize(nf);
+    for (size_t i = 0; i < n; ++i) {
+      const btMultiBodySolverConstraint& c = *all[i].c;
+      for (bool a : {true, false}) {
+        if (!(a ? c.m_multiBodyA : c.m_multiBodyB)) continue;
+        const size_t jac = static_cast<size_t>(a ? c.m_jacAindex : c.m_jacBindex);
+        const btScalar* y = &z_[0];
+        if (jac < half_has_.size() && half_has_[jac])
+          y = &half_y_[jac];
+        else  // a row Bullet or limit_rows.cpp made, with its full response
+          factor_->half_response(&m_data.m_jacobians[static_cast<int>(jac)], &z_[0]);
+        for (size_t d = 0; d < nf; ++d) y_rows_[i * nf + d] += y[d];
+      }
+    }
+    for (size_t i = 0; i < n; ++i)
+      for (size_t k = i; k < n; ++k) {
+        const btScalar w = dot(&y_rows_[i * nf], &y_rows_[k * nf], static_cast<int>(nf));
+        w_[k * n + i] = w;
+        w_[i * n + k] = w;
+      }
+    return;
+  }
   // Per packed multibody: each row's Jacobian and response on it, dense over its packed
   // dofs, then W_ik = J_i . (M^-1 J_k^T) for k >= i, and W_ki the same number (W is
   // symmetric).
@@ -155,6 +211,8 @@ void SparseRowSolver::make_sweep() {
   }
   sweep_.n = n_rows_;
   sweep_.rows = sweep_rows_.data();
+  start_lambda_.resize(n);
+  for (size_t id = 0; id < n; ++id) start_lambda_[id] = sweep_rows_[id].lambda;
 }
 
 btScalar SparseRowSolver::sweep_row_space(int iteration, const btContactSolverInfo& infoGlobal) {
@@ -175,6 +233,25 @@ btScalar SparseRowSolver::sweep_row_space(int iteration, const btContactSolverIn
 }
 
 void SparseRowSolver::finish_row_space() {
+  if (in_half_) {
+    // sum_k d_k M^-1 j_k = T^-1 L^-1 (sum_k d_k y_k): one second half for all the rows, into
+    // the body's own velocity change (every dof) and the packed one.
+    const size_t nf = static_cast<size_t>(factor_->dofs());
+    z_.assign(nf, 0);
+    for (size_t id = 0; id < by_id_.size(); ++id) {
+      const btScalar d = sweep_rows_[id].lambda - start_lambda_[id];
+      if (d != 0) detail::add_scaled(z_.data(), &y_rows_[id * nf], static_cast<int>(nf), d);
+    }
+    const int ndof = factored_body_->getNumDofs() + 6;
+    u_.resize(static_cast<size_t>(ndof));
+    factor_->response_from_half(z_.data(), u_.data());
+    auto* body = const_cast<btScalar*>(factored_body_->getDeltaVelocityVector());
+    for (int i = 0; i < ndof; ++i) body[i] += u_[static_cast<size_t>(i)];
+    for (const Packed& p : packed_)
+      for (size_t k = 0; k < p.dofs.size(); ++k)
+        dv_[static_cast<size_t>(p.dv) + k] += u_[static_cast<size_t>(p.dofs[k])];
+    return;
+  }
   // The velocity change the packed path would hold: its start plus each row's impulse change
   // times its response (the same sum, summed by row instead of by update).
   for (int kind = 0; kind < kinds; ++kind) {

@@ -49,10 +49,18 @@ btScalar SparseRowSolver::solveGroupCacheFriendlySetup(
     btTypedConstraint** constraints, int numConstraints, const btContactSolverInfo& infoGlobal,
     btIDebugDraw* debugDrawer) {
   in_row_space_ = false;
+  in_half_ = false;
+  // Contact rows on the factored body keep only their response's first half (row_space.cpp)
+  // when the iterations can run in row space; complete_halves() makes the rest otherwise.
+  half_setup_ = sparse_ && row_space_ && deferred_ && factor_ != nullptr;
+  half_y_.clear();
+  half_has_.clear();
   const btScalar value = btMultiBodyConstraintSolver::solveGroupCacheFriendlySetup(
       bodies, numBodies, manifoldPtr, numManifolds, constraints, numConstraints, infoGlobal,
       debugDrawer);
   if (!sparse_) return value;
+  in_half_ = half_setup_ && row_space_applies_to_factored();
+  if (half_setup_ && !in_half_) complete_halves();
   // Which solver-velocity entries any row reads: per multibody (its first entry), a flag per
   // dof. A multibody's rows all use the same entries (its companion id).
   struct Slot {
@@ -142,7 +150,7 @@ SparseRowSolver::Side SparseRowSolver::pack_side(const btMultiBody* mb, int jac,
       nz_pos_.push_back(static_cast<int>(k));
       nz_jac_.push_back(j);
     }
-    unit_.push_back(m_data.m_deltaVelocitiesUnitImpulse[jac + p.dofs[k]]);
+    if (!in_half_) unit_.push_back(m_data.m_deltaVelocitiesUnitImpulse[jac + p.dofs[k]]);
   }
   out.nz_end = static_cast<int>(nz_pos_.size());
   return out;
@@ -343,7 +351,7 @@ btScalar SparseRowSolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodi
     for (const Packed& p : packed_)
       for (size_t k = 0; k < p.dofs.size(); ++k)
         m_data.m_deltaVelocities[p.start + p.dofs[k]] = dv_[static_cast<size_t>(p.dv) + k];
-  if (sparse_ && deferred_) {
+  if (sparse_ && deferred_ && !in_half_) {
     // Each row's impulse change over the iterations, once, into its multibodies' velocity
     // change (Bullet's finish then writes the rows back and the world applies it).
     for (int kind = 0; kind < kinds; ++kind) {

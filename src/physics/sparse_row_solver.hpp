@@ -123,6 +123,12 @@ class SparseRowSolver : public btMultiBodyConstraintSolver {
   void build_row_space();
   /// The packed velocity change from the rows' impulse changes (before it is written back).
   void finish_row_space();
+  /// Whether the rows' multibody sides are all on the factored body and the iterations can
+  /// run in row space (then W comes from the responses' first halves).
+  bool row_space_applies_to_factored() const;
+  /// Each first half kept by the contact rows made into the full response, in
+  /// m_data.m_deltaVelocitiesUnitImpulse, for the packed iterations.
+  void complete_halves();
   /// Fills sweep_ from the rows (after build_row_space numbers them).
   void make_sweep();
   /// One iteration in row space over sweep_ (row_space_sweep.cpp), its impulses and limits
@@ -183,8 +189,17 @@ class SparseRowSolver : public btMultiBodyConstraintSolver {
   /// velocity change.
   int n_rows_ = 0;
   std::vector<btScalar> w_, vel_;
-  std::vector<btScalar> jd_, ud_;  ///< build_row_space's dense rows on one multibody
-  std::vector<char> on_;           ///< ... and which rows have a side on it
+  /// The contact rows' response first halves (MultibodyInertia::half_response) at their
+  /// Jacobian's offset, and which offsets have one; half_setup_: the rows keep them (set
+  /// before the rows are made); in_half_: W and the finish use them.
+  std::vector<btScalar> half_y_;
+  std::vector<char> half_has_;
+  bool half_setup_ = false;
+  bool in_half_ = false;
+  std::vector<btScalar> y_rows_, z_, u_;  ///< each row's first half; the finish's sums
+  std::vector<btScalar> start_lambda_;    ///< each row's impulse when the iterations start
+  std::vector<btScalar> jd_, ud_;         ///< build_row_space's dense rows on one multibody
+  std::vector<char> on_;                  ///< ... and which rows have a side on it
   /// The iterations' flat copy of the rows (row_space_sweep.hpp), the rows by id, and the
   /// multibodies they touch.
   Sweep sweep_;

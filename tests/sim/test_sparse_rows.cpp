@@ -140,11 +140,14 @@ TEST(SparseRows, FactoredLimitRowsFollowTheSameFallAsBulletsRows) {
 TEST(SparseRows, RowSpaceIterationsFollowTheSameFallAsThePackedOnes) {
   // PhysicsOptions::row_space: the iterations keep each row's velocity and update them with
   // a column of the Delassus matrix J M^-1 J^T (row_space.cpp) instead of the packed
-  // velocity change; the same sweeps in exact arithmetic. Both runs take the contact and
-  // limit rows from the factor. Over the collapse's 0.5 s the COM and sacrum agree to
-  // 5.0e-14 (m, m/s; measured). The bound allows for a limit row made or not by rounding,
-  // which parted the factored limit rows' runs by 6.8e-6. W with its lower triangle left
-  // out (W_ki = 0 for k > i) parts them by 0.72 (checked).
+  // velocity change; the same sweeps in exact arithmetic. W comes from the responses'
+  // first halves, W_ik = y_i . y_k, and so does each contact row's diagonal (y . y). Both
+  // runs take the contact and limit rows from the factor. Over the collapse's 0.5 s the COM
+  // and sacrum agree to 6.7e-6 (m, m/s; measured; 5.0e-14 with W from the full responses):
+  // rounding decides whether a joint resting on its bound gets a limit row, as in the
+  // factored limit rows' runs (6.8e-6). W with its lower triangle left out (W_ki = 0 for
+  // k > i) parts them by 0.72, and the diagonals summed over one entry too few fail too
+  // (checked).
   Diagnostics diag;
   const auto m = load_model(std::string(VIBWALK_SOURCE_DIR) + "/models/deleva_male.xml", diag);
   ASSERT_TRUE(m) << diag.format();
