@@ -63,7 +63,7 @@
   <!-- The packed solver iterations: the walkers were tuned with them. The row-space
        iterations (simulation.row_space, the default: the same numbers up to rounding,
        docs/performance.md "A tenth change") keep walking.xml, walking_converged.xml and
-       walking_planar_converged.xml walking 60 s (0.829, 0.798 and 1.139 m/s against 0.824,
+       walking_planar_converged.xml walking 60 s (0.828, 0.798 and 1.139 m/s against 0.824,
        0.798 and 1.139), but the walking study's fall times would move by rounding. -->
   <set key="simulation.row_space" value="false"/>
   <!-- the walkway's contact damping [N s/m]: 2000, not the model's 5000, so that the contact
