@@ -10,6 +10,7 @@
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include "bullet_convert.hpp"
 #include "mass_matrix.hpp"
 #include "sparse_row_solver.hpp"
 
@@ -187,16 +188,19 @@ void SparseRowSolver::setup_multibody_side(btMultiBodySolverConstraint& row, btM
   m_data.m_jacobians.resize(m_data.m_jacobians.size() + ndof);
   m_data.m_deltaVelocitiesUnitImpulse.resize(m_data.m_deltaVelocitiesUnitImpulse.size() + ndof);
   btScalar* jac = &m_data.m_jacobians[jac_index];
-  mb.fillContactJacobianMultiDof(link, point, a ? axis : -axis, jac, m_data.scratch_r,
-                                 m_data.scratch_v, m_data.scratch_m);
   if (half_setup_ && &mb == factored_body_) {
-    // The response's first half only (row_space.cpp): the iterations in row space need
-    // nothing else; complete_halves() makes the response if they cannot run.
+    // The Jacobian from the factor's dof axes (the same numbers as Bullet's up to rounding,
+    // MassMatrix.ContactJacobianMatchesBullets...) and the response's first half only
+    // (row_space.cpp): the iterations in row space need nothing else; complete_halves()
+    // makes the response if they cannot run.
+    factor_->contact_jacobian(link, to_eigen(point), to_eigen(a ? axis : -axis), jac);
     half_y_.resize(m_data.m_jacobians.size());
     half_has_.resize(m_data.m_jacobians.size());
     factor_->half_response(jac, &half_y_[static_cast<size_t>(jac_index)]);
     half_has_[static_cast<size_t>(jac_index)] = 1;
   } else {
+    mb.fillContactJacobianMultiDof(link, point, a ? axis : -axis, jac, m_data.scratch_r,
+                                   m_data.scratch_v, m_data.scratch_m);
     row_response(mb, jac, &m_data.m_deltaVelocitiesUnitImpulse[jac_index]);
   }
 }

@@ -153,6 +153,28 @@ Eigen::Matrix3d MultibodyInertia::inverse_block(int offset, int count) const {
   return out;
 }
 
+void MultibodyInertia::contact_jacobian(int link, const Eigen::Vector3d& point,
+                                        const Eigen::Vector3d& normal, double* jac) const {
+  const int n = static_cast<int>(parent_dof_.size());
+  const int joints = n - base_dofs_;
+  for (int i = 0; i < 6 + joints; ++i) jac[i] = 0;
+  if (base_dofs_ == 6) {  // v_point = v_c + w x (p - c): (p - c) x n on w, n on v_c
+    const Eigen::Vector3d arm = (point - com_[0]).cross(normal);
+    for (int i = 0; i < 3; ++i) {
+      jac[i] = arm[i];
+      jac[3 + i] = normal[i];
+    }
+  }
+  // A dof's motion at the world origin (w, v_O) moves the point at v_O + w x p, whose part
+  // along n is v_O . n + w . (p x n).
+  const Eigen::Vector3d pxn = point.cross(normal);
+  for (int k = last_dof_[static_cast<size_t>(link + 1)]; k >= base_dofs_;
+       k = parent_dof_[static_cast<size_t>(k)]) {
+    const Vec6& s = axis_[static_cast<size_t>(k)];
+    jac[6 + k - base_dofs_] = s.head<3>().dot(pxn) + s.tail<3>().dot(normal);
+  }
+}
+
 void MultibodyInertia::response(const double* jac, double* out) const {
   mid_.resize(static_cast<Eigen::Index>(parent_dof_.size()));
   half_response(jac, mid_.data());

@@ -36,6 +36,13 @@ class MultibodyInertia {
   void half_response(const double* jac, double* y) const;
   /// The second half: M^-1 j = T^-1 L^-1 y, in Bullet's coordinates as response() gives it.
   void response_from_half(const double* y, double* out) const;
+  /// A contact row's Jacobian, what btMultiBody::fillContactJacobianMultiDof gives, from the
+  /// snapshot's dof axes: the velocity along `normal` of the world point `point` moving with
+  /// body `link` (-1: the base) per unit rate of each dof, in Bullet's coordinates (a
+  /// floating base's world angular velocity and COM velocity, then the joints' dofs); zero
+  /// for the dofs off the link's way to the root. `jac` has 6 + the joints' dofs entries.
+  void contact_jacobian(int link, const Eigen::Vector3d& point, const Eigen::Vector3d& normal,
+                        double* jac) const;
   /// The factor's size: a floating base's 6 and the joints' dofs.
   int dofs() const { return static_cast<int>(parent_dof_.size()); }
 

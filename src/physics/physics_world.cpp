@@ -327,6 +327,39 @@ double PhysicsWorld::contact_response_mismatch(unsigned seed, int trials) const 
   return worst;
 }
 
+double PhysicsWorld::contact_jacobian_mismatch(unsigned seed, int trials) const {
+  Impl& impl = *impl_;
+  btMultiBody& mb = *impl.body;
+  MultibodyInertia inertia;
+  inertia.snapshot(mb);
+  if (!inertia.factor(mb)) return std::numeric_limits<double>::infinity();
+  const size_t n = static_cast<size_t>(6 + mb.getNumDofs());
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_int_distribution<int> pick(-1, mb.getNumLinks() - 1);
+  std::vector<double> fast(n), slow(n);
+  btAlignedObjectArray<btMatrix3x3> scratch_m;
+  double worst = 0;
+  for (int t = 0; t < trials; ++t) {
+    const int link = pick(rng);
+    const btVector3 origin =
+        link < 0 ? mb.getBasePos() : mb.getLink(link).m_cachedWorldTransform.getOrigin();
+    const btVector3 point = origin + btVector3(u(rng), u(rng), u(rng)) * 0.2;
+    const btVector3 normal = btVector3(u(rng), u(rng), u(rng)).normalized();
+    inertia.contact_jacobian(link, to_eigen(point), to_eigen(normal), fast.data());
+    mb.fillContactJacobianMultiDof(link, point, normal, slow.data(), impl.scratch_r, impl.scratch_v,
+                                   scratch_m);
+    double largest = 0, diff = 0;
+    for (size_t i = 0; i < n; ++i) {
+      largest = std::max(largest, std::fabs(slow[i]));
+      diff = std::max(diff, std::fabs(fast[i] - slow[i]));
+      if ((slow[i] == 0) != (fast[i] == 0)) diff = std::max(diff, 1.0 + largest);  // pattern
+    }
+    worst = std::max(worst, diff / largest);
+  }
+  return worst;
+}
+
 template <typename Block>
 void PhysicsWorld::mobility_from_blocks(const BodyState& state, bool valid,
                                         std::vector<std::vector<double>>& out,

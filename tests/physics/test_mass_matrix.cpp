@@ -114,3 +114,34 @@ TEST(MassMatrix, ContactResponseMatchesBulletsSolvesInAStandingRun) {
     EXPECT_GT(mismatch, 0.0) << trial;  // two computations, not one
   }
 }
+
+TEST(MassMatrix, ContactJacobianMatchesBulletsInAStandingRunAndAtRandomPoses) {
+  // The row-space contact rows' Jacobians (MultibodyInertia::contact_jacobian, from the
+  // factor's dof axes) against Bullet's fillContactJacobianMultiDof: random bodies, points
+  // and directions, after 0.3 s of standing on the moving platform and at random poses in
+  // the air; the same zeros, and the entries to 1e-12 of the largest (measured: 5.2e-16
+  // standing). The base's lever arm taken about the world origin instead of the base's COM
+  // gives 1.05 (checked).
+  const Model m = human("deleva_male.xml");
+  SimulationOptions o;
+  o.platform_motion = PlatformMotion::sine(0.02, 2.0, 0);
+  Simulation sim(m, o);
+  ASSERT_TRUE(sim.run_until(0.3)) << sim.stop_message();
+  const double standing = sim.physics().contact_jacobian_mismatch(3, 50);
+  EXPECT_LT(standing, 1e-12);
+
+  const Model hh = human("deleva_male_hab_had.xml");
+  PhysicsOptions po;
+  po.build_platform = false;
+  PhysicsWorld w(hh, po);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  for (int trial = 0; trial < 3; ++trial) {
+    JointAngles q = zero_angles(hh);
+    for (auto& joint : q)
+      for (double& a : joint) a = u(rng);
+    const Eigen::Matrix3d R(Eigen::AngleAxisd(u(rng), Eigen::Vector3d(1, 2, 3).normalized()));
+    w.set_pose(forward_kinematics(hh, q, Eigen::Vector3d(0.2, 1.1, 0.4), R), q);
+    EXPECT_LT(w.contact_jacobian_mismatch(static_cast<unsigned>(trial), 50), 1e-12) << trial;
+  }
+}

@@ -138,6 +138,12 @@ class PhysicsWorld {
   /// (dense, entries uniform in [-1, 1], from `seed`). Like coordinate_mobility_by_solves it
   /// clears the forces applied for the next step.
   double contact_response_mismatch(unsigned seed, int trials) const;
+  /// For the tests of the factored contact Jacobians: the largest difference, relative to
+  /// the largest entry, between MultibodyInertia's contact Jacobian and Bullet's
+  /// (fillContactJacobianMultiDof) over `trials` random contacts at the current pose (a
+  /// random body, a point within 0.2 m of its frame, a random direction, from `seed`); more
+  /// than 1 where one has a zero the other has not.
+  double contact_jacobian_mismatch(unsigned seed, int trials) const;
 
   /// Bullet-side facts for tests and docs.
   int bullet_link_count() const;
