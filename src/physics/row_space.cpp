@@ -7,7 +7,9 @@
 // Per update that is one contiguous column of n numbers (n rows, about 17 standing), where
 // the packed path dots about 13 Jacobian entries through an index and adds a response over
 // every packed dof (about 25).
+#include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <immintrin.h>
 
@@ -80,6 +82,26 @@ bool SparseRowSolver::row_space_applies_to_factored() const {
         }
       }
     }
+  }
+  return true;
+}
+
+bool SparseRowSolver::only_factored_and_fixed(btPersistentManifold** manifolds, int n) const {
+  // Whether the rows about to be made can run in row space on the factor's first halves:
+  // every contact between the factored body and a static or kinematic object (vibwalk's
+  // platform), every multibody constraint (limits, the hold) on the factored body.
+  auto fixed_or_factored = [&](const btCollisionObject* o) {
+    const btMultiBodyLinkCollider* link = btMultiBodyLinkCollider::upcast(o);
+    return link ? link->m_multiBody == factored_body_ : o->isStaticOrKinematicObject();
+  };
+  for (int i = 0; i < n; ++i)
+    if (!fixed_or_factored(manifolds[i]->getBody0()) ||
+        !fixed_or_factored(manifolds[i]->getBody1()))
+      return false;
+  for (int i = 0; i < m_tmpNumMultiBodyConstraints; ++i) {
+    btMultiBodyConstraint* c = m_tmpMultiBodyConstraints[i];
+    for (const btMultiBody* mb : {c->getMultiBodyA(), c->getMultiBodyB()})
+      if (mb && mb != factored_body_) return false;
   }
   return true;
 }

@@ -52,7 +52,8 @@ btScalar SparseRowSolver::solveGroupCacheFriendlySetup(
   in_half_ = false;
   // Contact rows on the factored body keep only their response's first half (row_space.cpp)
   // when the iterations can run in row space; complete_halves() makes the rest otherwise.
-  half_setup_ = sparse_ && row_space_ && deferred_ && factor_ != nullptr;
+  half_setup_ = sparse_ && row_space_ && deferred_ && factor_ != nullptr &&
+                only_factored_and_fixed(manifoldPtr, numManifolds);
   half_y_.clear();
   half_has_.clear();
   const btScalar value = btMultiBodyConstraintSolver::solveGroupCacheFriendlySetup(

@@ -126,8 +126,14 @@ class SparseRowSolver : public btMultiBodyConstraintSolver {
   /// Whether the rows' multibody sides are all on the factored body and the iterations can
   /// run in row space (then W comes from the responses' first halves).
   bool row_space_applies_to_factored() const;
+  /// Whether every manifold is between the factored body and a static or kinematic object
+  /// and every multibody constraint is on the factored body: then the rows keep only their
+  /// responses' first halves (half_setup_).
+  bool only_factored_and_fixed(btPersistentManifold** manifolds, int n) const;
   /// Each first half kept by the contact rows made into the full response, in
-  /// m_data.m_deltaVelocitiesUnitImpulse, for the packed iterations.
+  /// m_data.m_deltaVelocitiesUnitImpulse, for the packed iterations: a guard for rows that
+  /// cannot run in row space although only_factored_and_fixed() said they could (not
+  /// reached by any of vibwalk's scenes, whose only dynamic body is the humanoid).
   void complete_halves();
   /// Fills sweep_ from the rows (after build_row_space numbers them).
   void make_sweep();
