@@ -294,6 +294,23 @@ void PhysicsWorld::coordinate_mobility_by_solves(const BodyState& state,
   });
 }
 
+namespace {
+/// The largest difference of two vectors relative to `slow`'s largest entry; with `pattern`,
+/// more than 1 where one has a zero the other has not.
+double relative_difference(const std::vector<double>& fast, const std::vector<double>& slow,
+                           bool pattern) {
+  double largest = 0, diff = 0;
+  bool same_zeros = true;
+  for (size_t i = 0; i < slow.size(); ++i) {
+    largest = std::max(largest, std::fabs(slow[i]));
+    diff = std::max(diff, std::fabs(fast[i] - slow[i]));
+    same_zeros = same_zeros && (slow[i] == 0) == (fast[i] == 0);
+  }
+  const double relative = diff / largest;
+  return pattern && !same_zeros ? std::max(relative, 2.0) : relative;
+}
+}  // namespace
+
 double PhysicsWorld::contact_response_mismatch(unsigned seed, int trials) const {
   Impl& impl = *impl_;
   btMultiBody& mb = *impl.body;
@@ -317,12 +334,7 @@ double PhysicsWorld::contact_response_mismatch(unsigned seed, int trials) const 
     for (double& x : jac) x = u(rng);
     inertia.response(jac.data(), fast.data());
     mb.calcAccelerationDeltasMultiDof(jac.data(), slow.data(), impl.scratch_r, impl.scratch_v);
-    double largest = 0, diff = 0;
-    for (size_t i = 0; i < n; ++i) {
-      largest = std::max(largest, std::fabs(slow[i]));
-      diff = std::max(diff, std::fabs(fast[i] - slow[i]));
-    }
-    worst = std::max(worst, diff / largest);
+    worst = std::max(worst, relative_difference(fast, slow, false));
   }
   return worst;
 }
@@ -330,14 +342,14 @@ double PhysicsWorld::contact_response_mismatch(unsigned seed, int trials) const 
 double PhysicsWorld::contact_jacobian_mismatch(unsigned seed, int trials) const {
   Impl& impl = *impl_;
   btMultiBody& mb = *impl.body;
-  MultibodyInertia inertia;
-  inertia.snapshot(mb);
-  if (!inertia.factor(mb)) return std::numeric_limits<double>::infinity();
-  const size_t n = static_cast<size_t>(6 + mb.getNumDofs());
+  // Random contacts: a body (-1: the base), a point near its frame, a direction.
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::uniform_int_distribution<int> pick(-1, mb.getNumLinks() - 1);
-  std::vector<double> fast(n), slow(n);
+  MultibodyInertia inertia;
+  inertia.snapshot(mb);
+  if (!inertia.factor(mb)) return std::numeric_limits<double>::infinity();
+  std::vector<double> fast(6 + static_cast<size_t>(mb.getNumDofs())), slow(fast.size());
   btAlignedObjectArray<btMatrix3x3> scratch_m;
   double worst = 0;
   for (int t = 0; t < trials; ++t) {
@@ -349,13 +361,7 @@ double PhysicsWorld::contact_jacobian_mismatch(unsigned seed, int trials) const 
     inertia.contact_jacobian(link, to_eigen(point), to_eigen(normal), fast.data());
     mb.fillContactJacobianMultiDof(link, point, normal, slow.data(), impl.scratch_r, impl.scratch_v,
                                    scratch_m);
-    double largest = 0, diff = 0;
-    for (size_t i = 0; i < n; ++i) {
-      largest = std::max(largest, std::fabs(slow[i]));
-      diff = std::max(diff, std::fabs(fast[i] - slow[i]));
-      if ((slow[i] == 0) != (fast[i] == 0)) diff = std::max(diff, 1.0 + largest);  // pattern
-    }
-    worst = std::max(worst, diff / largest);
+    worst = std::max(worst, relative_difference(fast, slow, true));
   }
   return worst;
 }

@@ -42,6 +42,39 @@ void expect_same(PhysicsWorld& w, const BodyState& s, int* nonzero) {
   }
 }
 
+/// `check(simulation)` after 0.3 s of the full body standing on the platform moving at
+/// 20 mm, 2 Hz.
+template <class Check>
+void after_standing(const Check& check) {
+  const Model m = human("deleva_male.xml");
+  SimulationOptions o;
+  o.platform_motion = PlatformMotion::sine(0.02, 2.0, 0);
+  Simulation sim(m, o);
+  ASSERT_TRUE(sim.run_until(0.3)) << sim.stop_message();
+  check(sim);
+}
+
+/// `check(world, trial)` at three random poses of the HAB/HAD body in the air (angles
+/// uniform in +-0.5 rad, a tilted root), from `seed`.
+template <class Check>
+void at_random_poses(unsigned seed, const Eigen::Vector3d& axis, const Eigen::Vector3d& root,
+                     const Check& check) {
+  const Model hh = human("deleva_male_hab_had.xml");
+  PhysicsOptions po;
+  po.build_platform = false;
+  PhysicsWorld w(hh, po);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  for (int trial = 0; trial < 3; ++trial) {
+    JointAngles q = zero_angles(hh);
+    for (auto& joint : q)
+      for (double& a : joint) a = u(rng);
+    const Eigen::Matrix3d R(Eigen::AngleAxisd(u(rng), axis.normalized()));
+    w.set_pose(forward_kinematics(hh, q, root, R), q);
+    check(w, trial);
+  }
+}
+
 }  // namespace
 
 TEST(MassMatrix, MobilityMatchesBulletsSolvesInAStandingRun) {
@@ -97,22 +130,11 @@ TEST(MassMatrix, ContactResponseMatchesBulletsSolvesInAStandingRun) {
   ASSERT_TRUE(sim.run_until(0.3)) << sim.stop_message();
   EXPECT_LT(sim.physics().contact_response_mismatch(1, 20), 1e-10);
 
-  const Model hh = human("deleva_male_hab_had.xml");
-  PhysicsOptions po;
-  po.build_platform = false;
-  PhysicsWorld w(hh, po);
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> u(-0.5, 0.5);
-  for (int trial = 0; trial < 3; ++trial) {
-    JointAngles q = zero_angles(hh);
-    for (auto& joint : q)
-      for (double& a : joint) a = u(rng);
-    const Eigen::Matrix3d R(Eigen::AngleAxisd(u(rng), Eigen::Vector3d(3, 1, 2).normalized()));
-    w.set_pose(forward_kinematics(hh, q, Eigen::Vector3d(0.4, 0.9, -0.3), R), q);
+  at_random_poses(11, {3, 1, 2}, {0.4, 0.9, -0.3}, [](PhysicsWorld& w, int trial) {
     const double mismatch = w.contact_response_mismatch(static_cast<unsigned>(trial), 10);
     EXPECT_LT(mismatch, 1e-10) << trial;
     EXPECT_GT(mismatch, 0.0) << trial;  // two computations, not one
-  }
+  });
 }
 
 TEST(MassMatrix, ContactJacobianMatchesBulletsInAStandingRunAndAtRandomPoses) {
@@ -122,26 +144,10 @@ TEST(MassMatrix, ContactJacobianMatchesBulletsInAStandingRunAndAtRandomPoses) {
   // the air; the same zeros, and the entries to 1e-12 of the largest (measured: 5.2e-16
   // standing). The base's lever arm taken about the world origin instead of the base's COM
   // gives 1.05 (checked).
-  const Model m = human("deleva_male.xml");
-  SimulationOptions o;
-  o.platform_motion = PlatformMotion::sine(0.02, 2.0, 0);
-  Simulation sim(m, o);
-  ASSERT_TRUE(sim.run_until(0.3)) << sim.stop_message();
-  const double standing = sim.physics().contact_jacobian_mismatch(3, 50);
-  EXPECT_LT(standing, 1e-12);
+  after_standing(
+      [](Simulation& sim) { EXPECT_LT(sim.physics().contact_jacobian_mismatch(3, 50), 1e-12); });
 
-  const Model hh = human("deleva_male_hab_had.xml");
-  PhysicsOptions po;
-  po.build_platform = false;
-  PhysicsWorld w(hh, po);
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> u(-0.5, 0.5);
-  for (int trial = 0; trial < 3; ++trial) {
-    JointAngles q = zero_angles(hh);
-    for (auto& joint : q)
-      for (double& a : joint) a = u(rng);
-    const Eigen::Matrix3d R(Eigen::AngleAxisd(u(rng), Eigen::Vector3d(1, 2, 3).normalized()));
-    w.set_pose(forward_kinematics(hh, q, Eigen::Vector3d(0.2, 1.1, 0.4), R), q);
+  at_random_poses(5, {1, 2, 3}, {0.2, 1.1, 0.4}, [](PhysicsWorld& w, int trial) {
     EXPECT_LT(w.contact_jacobian_mismatch(static_cast<unsigned>(trial), 50), 1e-12) << trial;
-  }
+  });
 }
