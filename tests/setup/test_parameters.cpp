@@ -92,6 +92,25 @@ TEST(Parameters, DocumentedScenarioKeysReachTheRun) {
   EXPECT_EQ(r.scenario.muscle_schedules[static_cast<size_t>(vas)].at_time(0.7), 0.3);
 }
 
+TEST(Parameters, SolverPathKeysReachTheSimulationOptions) {
+  // The speed changes' keys (docs/performance.md): on by default, each one off on its own,
+  // and a word that is not a boolean refused with the key's name.
+  const std::string s = write_scenario("solverkeys", "duration=\"1\"", "");
+  const RunSetup on = prepare(s, {});
+  EXPECT_TRUE(on.options.row_space);
+  EXPECT_TRUE(on.options.factored_contacts);
+  EXPECT_TRUE(on.options.factored_limits);
+  const RunSetup off = prepare(s, {"simulation.row_space=false"});
+  EXPECT_FALSE(off.options.row_space);
+  EXPECT_TRUE(off.options.factored_contacts);
+  EXPECT_TRUE(off.options.factored_limits);
+  const RunSetup limits = prepare(s, {"simulation.factored_limits=false"});
+  EXPECT_TRUE(limits.options.row_space);
+  EXPECT_FALSE(limits.options.factored_limits);
+  EXPECT_EQ(prepare_error(s, {"simulation.row_space=maybe"}),
+            "--set: error: key 'simulation.row_space': must be true or false, got 'maybe'\n");
+}
+
 TEST(Parameters, ModelKeysReachTheResolvedModel) {
   const std::string s = write_scenario("modelkeys", "duration=\"1\"", "");
   const RunSetup base = prepare(s, {});
