@@ -55,6 +55,11 @@
        walking_planar_converged.xml walking 60 s (0.828, 0.798 and 1.139 m/s against 0.824,
        0.798 and 1.139), but the walking study's fall times would move by rounding. -->
   <set key="simulation.row_space" value="false"/>
+  <!-- Bullet's articulated-body pass for the forward dynamics: the walkers were tuned with it.
+       The factored dynamics (simulation.factored_dynamics, the default: the same numbers up
+       to rounding, docs/performance.md "An eleventh change") would move the walking study's
+       fall times by rounding. -->
+  <set key="simulation.factored_dynamics" value="false"/>
   <set key="initial.root.vx" value="0.7491821818752853"/>
   <!-- The walking law (docs/walking.md gives each term and source): the built-in defaults,
        osim-rl params_2D.txt (sagittal) and params_3D_init.txt (frontal) mapped to physical

@@ -6,6 +6,9 @@ add_library(vibwalk_physics STATIC
   coordinate_limit.cpp
   sagittal_hold.cpp
   mass_matrix.cpp
+  forward_dynamics.cpp
+  factored_world.cpp
+  dynamics_check.cpp
   sparse_row_solver.cpp
   contact_rows.cpp
   limit_rows.cpp

@@ -208,6 +208,9 @@ void build_body(const Model& model, const PhysicsOptions& options, PhysicsWorld:
   impl.factored_contacts = options.sparse_rows && options.factored_contacts;
   impl.solver.set_factored_limits(options.factored_limits);
   impl.solver.set_row_space(options.row_space);
+  impl.factored_dynamics = impl.factored_contacts && options.factored_dynamics;
+  impl.caches.set_body(&mb);
+  impl.solver.set_articulated_caches(&impl.caches);
   impl.world.addMultiBody(&mb);
 
   // --- collision groups: legs are the subtrees below hip_l and hip_r ---
@@ -279,7 +282,7 @@ void build_body(const Model& model, const PhysicsOptions& options, PhysicsWorld:
       revolute_limit(jm.link, joint.coords[1]);
     } else if (jm.kind == JointMap::Kind::spherical) {
       auto lim = std::make_unique<CoordinateLimit>(&mb, jm.link, jm.parent_link, joint,
-                                                   options.max_limit_impulse);
+                                                   options.max_limit_impulse, &impl.caches);
       jm.ball_limit = lim.get();
       impl.world.addMultiBodyConstraint(lim.get());
       impl.constraints.push_back(std::move(lim));

@@ -10,7 +10,9 @@
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include "articulated_caches.hpp"
 #include "bullet_convert.hpp"
+#include "coordinate_limit.hpp"
 #include "mass_matrix.hpp"
 #include "sparse_row_solver.hpp"
 
@@ -34,6 +36,7 @@ void SparseRowSolver::convertContacts(btPersistentManifold** manifoldPtr, int nu
   const bool own =
       factor_ != nullptr && (infoGlobal.m_solverMode & SOLVER_USE_ARTICULATED_WARMSTARTING) == 0;
   if (!own) {
+    if (caches_) caches_->ensure();
     btMultiBodyConstraintSolver::convertContacts(manifoldPtr, numManifolds, infoGlobal);
     return;
   }
@@ -48,10 +51,12 @@ void SparseRowSolver::convertContacts(btPersistentManifold** manifoldPtr, int nu
     }
     if (!multibody)
       convertContact(manifold, infoGlobal);
-    else if (twisting)
+    else if (twisting) {
+      if (caches_) caches_->ensure();
       convertMultiBodyContact(manifold, infoGlobal);
-    else
+    } else {
       convert_manifold(manifold, infoGlobal);
+    }
   }
   // The multibody constraints' rows (joint limits), as Bullet's convertContacts makes them,
   // with their impulses starting at 0 (no warm start).
@@ -59,8 +64,11 @@ void SparseRowSolver::convertContacts(btPersistentManifold** manifoldPtr, int nu
     btMultiBodyConstraint* c = m_tmpMultiBodyConstraints[i];
     m_data.m_solverBodyPool = &m_tmpSolverBodyPool;
     m_data.m_fixedBodyId = m_fixedBodyId;
-    if (!factored_limit_rows(c, infoGlobal))
-      c->createConstraintRows(m_multiBodyNonContactConstraints, m_data, infoGlobal);
+    if (factored_limit_rows(c, infoGlobal)) continue;
+    // Bullet's own rows read its articulated-body caches; a ball joint's CoordinateLimit
+    // makes them itself, only when one of its bounds is violated.
+    if (caches_ && !dynamic_cast<CoordinateLimit*>(c)) caches_->ensure();
+    c->createConstraintRows(m_multiBodyNonContactConstraints, m_data, infoGlobal);
   }
   for (int i = 0; i < m_multiBodyNonContactConstraints.size(); ++i)
     m_multiBodyNonContactConstraints[i].m_appliedImpulse = 0;

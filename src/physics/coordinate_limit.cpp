@@ -28,11 +28,12 @@ int island_of(btMultiBody* body, int link) {
 }  // namespace
 
 CoordinateLimit::CoordinateLimit(btMultiBody* body, int link, int parent_link, const Joint& joint,
-                                 btScalar max_impulse)
+                                 btScalar max_impulse, ArticulatedCaches* caches)
     : btMultiBodyConstraint(body, body, link, parent_link,
                             2 * static_cast<int>(joint.coords.size()), true,
                             MULTIBODY_CONSTRAINT_LIMIT),
-      joint_(joint) {
+      joint_(joint),
+      caches_(caches) {
   for (const JointCoordinate& c : joint.coords) {
     lo_.push_back(c.lo_deg * kDeg);
     hi_.push_back(c.hi_deg * kDeg);
@@ -101,6 +102,8 @@ void CoordinateLimit::createConstraintRows(btMultiBodyConstraintArray& rows,
   if (std::fabs(J.determinant()) < 1e-6) return;  // gimbal lock: no limit rows this step
   const Eigen::Matrix3d Jinv = J.inverse();
   const btVector3 zero(0, 0, 0);
+  // fillMultiBodyConstraint's velocity change reads Bullet's articulated-body caches.
+  if (caches_) caches_->ensure();
 
   for (int i = 0; i < 3; ++i) {
     const Eigen::Vector3d n_W = R_WP * Jinv.row(i).transpose();  // n . w_rel_W = qdot_i

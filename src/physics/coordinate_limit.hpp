@@ -10,6 +10,7 @@
 
 #include <vector>
 
+#include "articulated_caches.hpp"
 #include "vibwalk/model/model.hpp"
 
 namespace vibwalk {
@@ -20,8 +21,10 @@ constexpr double kMaxMiddleDeg = 85.0;
 class CoordinateLimit : public btMultiBodyConstraint {
  public:
   /// `link`: the ball joint's Bullet link; `parent_link`: its parent (-1: the base).
+  /// `caches`: Bullet's articulated-body caches, made before a row is (or nullptr: always
+  /// Bullet's own).
   CoordinateLimit(btMultiBody* body, int link, int parent_link, const Joint& joint,
-                  btScalar max_impulse);
+                  btScalar max_impulse, ArticulatedCaches* caches = nullptr);
 
   void finalizeMultiDof() override;
   int getIslandIdA() const override;
@@ -35,6 +38,7 @@ class CoordinateLimit : public btMultiBodyConstraint {
 
  private:
   Joint joint_;
+  ArticulatedCaches* caches_ = nullptr;
   std::vector<double> lo_, hi_;  ///< [rad]
 };
 

@@ -37,6 +37,8 @@ bool MultibodyInertia::factor(const btMultiBody& mb) {
   // [[I_c - m [c]x [c]x, m [c]x], [-m [c]x, m 1]]; then the composite of each subtree
   // (Bullet numbers a link after its parent, so one backward pass sums the subtrees).
   composite_.resize(nb);
+  mass_.resize(nb);
+  inertia_.resize(nb);
   for (size_t b = 0; b < nb; ++b) {
     const int link = static_cast<int>(b) - 1;
     const double m = link < 0 ? mb.getBaseMass() : mb.getLinkMass(link);
@@ -44,7 +46,9 @@ bool MultibodyInertia::factor(const btMultiBody& mb) {
     const Eigen::Matrix3d& R = rotation_[b];
     const Eigen::Matrix3d C = skew(com_[b]);
     Mat6& I = composite_[b];
-    I.topLeftCorner<3, 3>() = R * d.asDiagonal() * R.transpose() - m * C * C;
+    mass_[b] = m;
+    inertia_[b] = R * d.asDiagonal() * R.transpose();
+    I.topLeftCorner<3, 3>() = inertia_[b] - m * C * C;
     I.topRightCorner<3, 3>() = m * C;
     I.bottomLeftCorner<3, 3>() = -m * C;
     I.bottomRightCorner<3, 3>() = m * Eigen::Matrix3d::Identity();

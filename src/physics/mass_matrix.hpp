@@ -43,6 +43,15 @@ class MultibodyInertia {
   /// for the dofs off the link's way to the root. `jac` has 6 + the joints' dofs entries.
   void contact_jacobian(int link, const Eigen::Vector3d& point, const Eigen::Vector3d& normal,
                         double* jac) const;
+  /// Bullet's forward dynamics, what
+  /// btMultiBody::computeAccelerationsArticulatedBodyAlgorithmMultiDof gives with no damping and
+  /// its gyroscopic terms on, from the factor instead of an articulated-body pass
+  /// (forward_dynamics.cpp): the accelerations of `mb`'s velocities under its applied forces,
+  /// torques and joint torques, in Bullet's coordinates (a floating base's world angular
+  /// acceleration and its COM's world acceleration, then the joints' dofs). `mb`'s pose is the
+  /// snapshot's; `qdd` has 6 + the joints' dofs entries. After factor(). `gyroscopic_term` false
+  /// leaves the bodies' w x I w out (for the tests only).
+  void accelerations(const btMultiBody& mb, double* qdd, bool gyroscopic_term = true) const;
   /// The factor's size: a floating base's 6 and the joints' dofs.
   int dofs() const { return static_cast<int>(parent_dof_.size()); }
 
@@ -52,6 +61,11 @@ class MultibodyInertia {
   /// per body (0: the base, i + 1: link i), world frame
   std::vector<Eigen::Matrix3d> rotation_;
   std::vector<Eigen::Vector3d> com_;
+  std::vector<double> mass_;              ///< per body [kg]
+  std::vector<Eigen::Matrix3d> inertia_;  ///< per body, about its COM, world frame [kg m^2]
+  /// accelerations()' scratch per body: velocity, bias acceleration, force (at the origin)
+  mutable std::vector<Vec6, Eigen::aligned_allocator<Vec6>> velocity_, bias_, force_;
+  mutable std::vector<double> residual_;
   std::vector<Mat6, Eigen::aligned_allocator<Mat6>> composite_;  ///< about the world origin
   std::vector<Vec6, Eigen::aligned_allocator<Vec6>> axis_;       ///< per dof of M, at the origin
   std::vector<int> dof_body_;                                    ///< per dof of M

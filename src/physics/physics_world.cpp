@@ -105,13 +105,9 @@ void PhysicsWorld::set_pose(const std::vector<SegmentPose>& pose, const JointAng
   impl_->solver.reset();
   // Bullet's articulated-body inertias for this pose (coordinate_mobility_by_solves reads
   // them): one forward-dynamics pass with dt = 0 and no forces changes no velocity.
-  {
-    btAlignedObjectArray<btScalar> r;
-    btAlignedObjectArray<btVector3> v;
-    btAlignedObjectArray<btMatrix3x3> m;
-    mb.computeAccelerationsArticulatedBodyAlgorithmMultiDof(0, r, v, m, false, false, false);
-    mb.clearForcesAndTorques();
-  }
+  impl_->caches.invalidate();
+  impl_->caches.ensure();
+  mb.clearForcesAndTorques();
   impl_->stepped = true;
   ++impl_->generation;
   impl_->mobility_generation = -1;  // a new pose: no mobility to reuse
@@ -226,7 +222,12 @@ void PhysicsWorld::step(double h) {
   if (impl.factored_contacts) {
     // The contact rows' velocity changes from the mass matrix at this step's pose: the one
     // coordinate_mobility factored in this generation, or a new factor.
-    impl.solver.set_factor(current_factor(impl) ? &impl.inertia : nullptr, impl.body.get());
+    const bool ok = current_factor(impl);
+    impl.solver.set_factor(ok ? &impl.inertia : nullptr, impl.body.get());
+    // The forward dynamics from the same factor (factored_world.cpp); Bullet's rows made in
+    // this step then make Bullet's caches first (impl.caches).
+    if (impl.factored_dynamics && ok)
+      impl.world.set_factored(&impl.inertia, impl.body.get(), &impl.caches);
   }
   // A joint limit makes rows only while it is violated, and Bullet writes a row's impulse
   // back to its constraint only when the row exists: without this, a limit that acted once
@@ -242,6 +243,7 @@ void PhysicsWorld::step(double h) {
   }
   impl_->world.stepSimulation(h, 0, h);
   impl.solver.set_factor(nullptr, nullptr);
+  impl.world.set_factored(nullptr, nullptr, nullptr);
   impl_->stepped = true;
   ++impl_->generation;
 }

@@ -38,6 +38,7 @@
 namespace vibwalk {
 
 class MultibodyInertia;
+class ArticulatedCaches;
 
 class SparseRowSolver : public btMultiBodyConstraintSolver {
  public:
@@ -51,6 +52,9 @@ class SparseRowSolver : public btMultiBodyConstraintSolver {
     factor_ = factor;
     factored_body_ = body;
   }
+  /// Bullet's articulated-body caches, made before any row Bullet makes itself here (a
+  /// factored step's forward dynamics leave them stale; PhysicsOptions::factored_dynamics).
+  void set_articulated_caches(ArticulatedCaches* caches) { caches_ = caches; }
   /// true: with a factor, the revolute joint limits' rows too (limit_rows.cpp).
   void set_factored_limits(bool on) { factored_limits_ = on; }
   /// true: with set_sparse and the deferred body update, the iterations on the rows'
@@ -178,6 +182,7 @@ class SparseRowSolver : public btMultiBodyConstraintSolver {
   bool factored_limit_rows(btMultiBodyConstraint* c, const btContactSolverInfo& infoGlobal);
 
   const MultibodyInertia* factor_ = nullptr;
+  ArticulatedCaches* caches_ = nullptr;
   const btMultiBody* factored_body_ = nullptr;
   std::vector<Row> index_[kinds];
   std::vector<Packed> packed_;

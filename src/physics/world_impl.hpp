@@ -14,7 +14,9 @@
 #include <memory>
 #include <vector>
 
+#include "articulated_caches.hpp"
 #include "coordinate_limit.hpp"
+#include "factored_world.hpp"
 #include "mass_matrix.hpp"
 #include "sagittal_hold.hpp"
 #include "sparse_row_solver.hpp"
@@ -50,7 +52,9 @@ struct PhysicsWorld::Impl {
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
   SparseRowSolver solver;  ///< Bullet's solver without its zero terms (the same numbers)
-  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  /// Bullet's world, with the body's forward dynamics from the factor when asked
+  FactoredDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  ArticulatedCaches caches;  ///< Bullet's articulated-body caches, made when a row needs them
 
   std::unique_ptr<btMultiBody> body;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
@@ -92,6 +96,7 @@ struct PhysicsWorld::Impl {
   long factor_generation = -1;
   bool factor_ok = false;
   bool factored_contacts = true;  ///< PhysicsOptions::factored_contacts
+  bool factored_dynamics = true;  ///< PhysicsOptions::factored_dynamics
 
   ~Impl();
   btTransform platform_transform(const PlatformState& pose) const;

@@ -141,6 +141,7 @@ bool run_options(RunSetup& r, Diagnostics& diag) {
   o.factored_contacts = s.factored_contacts;
   o.factored_limits = s.factored_limits;
   o.row_space = s.row_space;
+  o.factored_dynamics = s.factored_dynamics;
   std::string error;
   const auto motion = make_platform_motion(s.platform, &error);
   if (!motion) {

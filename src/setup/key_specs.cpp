@@ -99,6 +99,9 @@ std::vector<KeySpec> make_specs() {
       word("simulation.row_space", "true | false", "true",
            "the solver's iterations on the rows' Delassus matrix; false: on the body's "
            "velocity change, Bullet's numbers (docs/performance.md)"),
+      word("simulation.factored_dynamics", "true | false", "true",
+           "the body's forward dynamics from the mass matrix's factor; false: Bullet's "
+           "articulated-body pass (docs/performance.md)"),
       num("guard.max_speed", "m/s", pos, "50", "divergence guard: a segment's speed"),
       num("guard.max_angular_speed", "rad/s", pos, "500",
           "divergence guard: a segment's angular speed"),

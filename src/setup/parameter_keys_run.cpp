@@ -247,6 +247,8 @@ void add_run_keys(Adder& add, Model& m, Scenario& s) {
   add("simulation.factored_limits", "simulation.factored_limits", bool_of(s.factored_limits),
       bool_into(s.factored_limits));
   add("simulation.row_space", "simulation.row_space", bool_of(s.row_space), bool_into(s.row_space));
+  add("simulation.factored_dynamics", "simulation.factored_dynamics", bool_of(s.factored_dynamics),
+      bool_into(s.factored_dynamics));
   add("guard.max_speed", "guard.max_speed", number_of(s.guard.max_speed),
       number_into(s.guard.max_speed, "guard.max_speed"));
   add("guard.max_angular_speed", "guard.max_angular_speed", number_of(s.guard.max_angular_speed),

@@ -27,6 +27,7 @@ PhysicsOptions physics_options(const Model& model, const SimulationOptions& o) {
   p.factored_contacts = o.factored_contacts;
   p.factored_limits = o.factored_limits;
   p.row_space = o.row_space;
+  p.factored_dynamics = o.factored_dynamics;
   p.build_platform = o.build_platform;
   p.contact_stiffness = model.platform.contact_stiffness;
   p.contact_damping = model.platform.contact_damping;

@@ -151,3 +151,21 @@ TEST(MassMatrix, ContactJacobianMatchesBulletsInAStandingRunAndAtRandomPoses) {
     EXPECT_LT(w.contact_jacobian_mismatch(static_cast<unsigned>(trial), 50), 1e-12) << trial;
   });
 }
+
+TEST(MassMatrix, AccelerationsMatchBulletsArticulatedPass) {
+  // The factored forward dynamics (MultibodyInertia::accelerations: a Newton-Euler pass for
+  // the bias forces, then the L^T L factor) against Bullet's articulated-body pass, with
+  // random rates, joint torques and body forces, after 0.3 s of standing on the moving
+  // platform and at random poses in the air: to 1e-10 of the largest acceleration
+  // (measured: 3.6e-14 standing). Without the bodies' w x I w (gyroscopic_term false) they
+  // part by 2.3e-4 (checked below).
+  after_standing([](Simulation& sim) {
+    const double mismatch = sim.physics().forward_dynamics_mismatch(3, 20);
+    EXPECT_LT(mismatch, 1e-10);
+    EXPECT_GT(mismatch, 0.0);  // two computations, not one
+    EXPECT_GT(sim.physics().forward_dynamics_mismatch(3, 20, false), 1e-4);
+  });
+  at_random_poses(5, {1, 2, 3}, {0.2, 1.1, 0.4}, [](PhysicsWorld& w, int trial) {
+    EXPECT_LT(w.forward_dynamics_mismatch(static_cast<unsigned>(trial), 20), 1e-10) << trial;
+  });
+}

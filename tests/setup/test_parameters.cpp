@@ -100,6 +100,7 @@ TEST(Parameters, SolverPathKeysReachTheSimulationOptions) {
   EXPECT_TRUE(on.options.row_space);
   EXPECT_TRUE(on.options.factored_contacts);
   EXPECT_TRUE(on.options.factored_limits);
+  EXPECT_TRUE(on.options.factored_dynamics);
   const RunSetup off = prepare(s, {"simulation.row_space=false"});
   EXPECT_FALSE(off.options.row_space);
   EXPECT_TRUE(off.options.factored_contacts);
@@ -107,8 +108,14 @@ TEST(Parameters, SolverPathKeysReachTheSimulationOptions) {
   const RunSetup limits = prepare(s, {"simulation.factored_limits=false"});
   EXPECT_TRUE(limits.options.row_space);
   EXPECT_FALSE(limits.options.factored_limits);
+  const RunSetup dynamics = prepare(s, {"simulation.factored_dynamics=false"});
+  EXPECT_FALSE(dynamics.options.factored_dynamics);
+  EXPECT_TRUE(dynamics.options.row_space);
+  EXPECT_TRUE(dynamics.options.factored_limits);
   EXPECT_EQ(prepare_error(s, {"simulation.row_space=maybe"}),
             "--set: error: key 'simulation.row_space': must be true or false, got 'maybe'\n");
+  EXPECT_EQ(prepare_error(s, {"simulation.factored_dynamics=on"}),
+            "--set: error: key 'simulation.factored_dynamics': must be true or false, got 'on'\n");
 }
 
 TEST(Parameters, ModelKeysReachTheResolvedModel) {

@@ -3,7 +3,8 @@
 // rows (the unactuated body collapses onto the moving platform: foot, knee, hip and hand
 // contacts, joint-limit rows of both kinds), with the body's velocity change in Bullet's order
 // and Bullet's contact rows; the deferred body update and the factored contact rows (both
-// defaults) against that; the row-space iterations (the default) against the packed ones.
+// defaults) against that; the row-space iterations (the default) against the packed ones; the
+// factored forward dynamics (the default) against Bullet's articulated-body pass.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -22,7 +23,7 @@ namespace {
 
 std::vector<double> run(const Model& m, bool sparse, double duration, int* contacts_max,
                         bool deferred = false, bool factored = false, bool limits = true,
-                        bool row_space = false) {
+                        bool row_space = false, bool dynamics = false) {
   SimulationOptions o;
   o.platform_motion = PlatformMotion::sines({{0.02, 1.5, 0}, {0.005, 4.0, 30}});
   o.sparse_rows = sparse;
@@ -30,6 +31,7 @@ std::vector<double> run(const Model& m, bool sparse, double duration, int* conta
   o.factored_contacts = factored;
   o.factored_limits = limits;
   o.row_space = row_space;
+  o.factored_dynamics = dynamics;
   Simulation sim(m, o);
   const StateChannels ch(m);
   std::vector<double> all, row;
@@ -167,4 +169,52 @@ TEST(SparseRows, RowSpaceIterationsFollowTheSameFallAsThePackedOnes) {
   const double bullet_rows = com_and_sacrum_distance(*m, c, d);
   EXPECT_LT(bullet_rows, 1e-4);
   EXPECT_GT(bullet_rows, 0.0);
+}
+
+TEST(SparseRows, FactoredDynamicsFollowTheSameFallAsBulletsPass) {
+  // PhysicsOptions::factored_dynamics: the body's accelerations each step from a
+  // Newton-Euler pass and the mass matrix's factor (forward_dynamics.cpp) instead of
+  // Bullet's articulated-body pass, the same numbers to about 1e-13 relative
+  // (MassMatrix.AccelerationsMatchBulletsArticulatedPass). Bullet's pass then runs only
+  // when a ball joint's limit makes a row, whose velocity change reads its caches; the
+  // collapse has them (its ball-limit torques reach 182 N m, checked below). Both runs
+  // take every other option's default. Over the 0.5 s the COM and sacrum agree to 6.3e-14
+  // (m, m/s; measured); with the packed iterations (the walkers' path) to 6.7e-6, where
+  // rounding decides a joint's limit row, as in the tests above. Without the caches made
+  // for the ball-limit rows (CoordinateLimit's ensure() left out) they part by 2.5e-5 and
+  // 0.015 (checked).
+  Diagnostics diag;
+  const auto m = load_model(std::string(VIBWALK_SOURCE_DIR) + "/models/deleva_male.xml", diag);
+  ASSERT_TRUE(m) << diag.format();
+  int contacts_on = 0, contacts_off = 0;
+  const std::vector<double> a = run(*m, true, 0.5, &contacts_on, true, true, true, true, true);
+  const std::vector<double> b = run(*m, true, 0.5, &contacts_off, true, true, true, true, false);
+  ASSERT_EQ(a.size(), b.size());
+  const double worst = com_and_sacrum_distance(*m, a, b);
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_GT(worst, 0.0);  // not the same bits: the option is on
+  EXPECT_EQ(contacts_on, contacts_off);
+  // The ball joints' limits acted: their largest torque over the run [N m].
+  const StateChannels ch(*m);
+  const size_t n = ch.size();
+  double ball_limit = 0;
+  for (const Joint& joint : m->joints) {
+    if (joint.type != JointType::ball) continue;
+    for (size_t i = 0; i < n; ++i) {
+      const std::string& name = ch.channels()[i].name;
+      if (name.rfind("joint." + joint.name + ".", 0) != 0 ||
+          name.find(".torque.limit") == std::string::npos)
+        continue;
+      for (size_t s = 0; s < a.size() / n; ++s)
+        ball_limit = std::max(ball_limit, std::fabs(a[s * n + i]));
+    }
+  }
+  EXPECT_GT(ball_limit, 1.0);
+  // The same with the packed iterations (the walkers' path), where the ball-limit rows'
+  // velocity changes are Bullet's own.
+  const std::vector<double> c = run(*m, true, 0.5, &contacts_on, true, true, true, false, true);
+  const std::vector<double> d = run(*m, true, 0.5, &contacts_off, true, true, true, false, false);
+  const double packed = com_and_sacrum_distance(*m, c, d);
+  EXPECT_LT(packed, 1e-4);
+  EXPECT_GT(packed, 0.0);
 }

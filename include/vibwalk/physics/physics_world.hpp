@@ -70,6 +70,12 @@ struct PhysicsOptions {
   /// exact arithmetic; the same numbers up to rounding (docs/performance.md, "A tenth
   /// change"). false: the packed iterations, whose numbers are Bullet's.
   bool row_space = true;
+  /// With factored_contacts: the body's forward dynamics each step from the mass matrix's L^T L
+  /// factor and a Newton-Euler pass (src/physics/forward_dynamics.cpp) instead of Bullet's
+  /// articulated-body pass; Bullet's pass then runs only when a row made by Bullet needs its
+  /// caches (a ball joint's limit). The same numbers up to rounding (docs/performance.md, "An
+  /// eleventh change"). false: Bullet's forward dynamics.
+  bool factored_dynamics = true;
   double max_coordinate_velocity = 1e4;  ///< [rad/s] Bullet clamps joint rates beyond it
   /// Impulse bound of each joint-limit row and of the hold constraint [N m s].
   double max_limit_impulse = 1e4;
@@ -138,6 +144,15 @@ class PhysicsWorld {
   /// (dense, entries uniform in [-1, 1], from `seed`). Like coordinate_mobility_by_solves it
   /// clears the forces applied for the next step.
   double contact_response_mismatch(unsigned seed, int trials) const;
+  /// For the tests of PhysicsOptions::factored_dynamics: the largest difference, relative to
+  /// the largest entry, between the factor's accelerations (MultibodyInertia::accelerations)
+  /// and Bullet's articulated-body pass over `trials` random states at the current pose
+  /// (rates uniform in [-2, 2] rad/s or m/s, joint torques in [-50, 50] N m, each body's
+  /// force in [-100, 100] N and torque in [-10, 10] N m, from `seed`; with
+  /// `gyroscopic_term` false the factor's side leaves its bodies' w x I w out, to show the
+  /// test can fail). The rates are put back; like coordinate_mobility_by_solves it clears the
+  /// forces applied for the next step.
+  double forward_dynamics_mismatch(unsigned seed, int trials, bool gyroscopic_term = true) const;
   /// For the tests of the factored contact Jacobians: the largest difference, relative to
   /// the largest entry, between MultibodyInertia's contact Jacobian and Bullet's
   /// (fillContactJacobianMultiDof) over `trials` random contacts at the current pose (a

@@ -176,6 +176,8 @@ struct Scenario {
   bool factored_limits = true;
   /// key simulation.row_space (PhysicsOptions::row_space)
   bool row_space = true;
+  /// key simulation.factored_dynamics (PhysicsOptions::factored_dynamics)
+  bool factored_dynamics = true;
   /// Posture controller: "none", "pd_posture" (PdPostureController with `control.pd`,
   /// targets = the initial pose, tone left to the excitations) or "reflex"
   /// (ReflexController with controller_reflex_params()).

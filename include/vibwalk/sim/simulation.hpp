@@ -43,6 +43,7 @@ struct SimulationOptions {
   bool factored_contacts = true;         ///< PhysicsOptions::factored_contacts
   bool factored_limits = true;           ///< PhysicsOptions::factored_limits
   bool row_space = true;                 ///< PhysicsOptions::row_space
+  bool factored_dynamics = true;         ///< PhysicsOptions::factored_dynamics
   /// The passive joint moments' mobility (PhysicsWorld::coordinate_mobility, 34 of
   /// Bullet's O(n) solves) is recomputed once every this many substeps and reused in
   /// between (1: every substep). It follows the pose, which moves little in a few ms, and
