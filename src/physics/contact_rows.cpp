@@ -204,7 +204,7 @@ void SparseRowSolver::setup_multibody_side(btMultiBodySolverConstraint& row, btM
     factor_->contact_jacobian(link, to_eigen(point), to_eigen(a ? axis : -axis), jac);
     half_y_.resize(m_data.m_jacobians.size());
     half_has_.resize(m_data.m_jacobians.size());
-    factor_->half_response(jac, &half_y_[static_cast<size_t>(jac_index)]);
+    factor_->half_response(jac, &half_y_[static_cast<size_t>(jac_index)], link);
     half_has_[static_cast<size_t>(jac_index)] = 1;
   } else {
     mb.fillContactJacobianMultiDof(link, point, a ? axis : -axis, jac, m_data.scratch_r,

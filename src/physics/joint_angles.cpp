@@ -34,9 +34,24 @@ CoordinateJacobian coordinate_jacobian(const Joint& joint, const std::vector<dou
   return J;
 }
 
+CoordinateJacobian state_coordinate_jacobian(const BodyState& state, const Joint& joint, size_t j) {
+  const std::vector<CoordinateState>& cs = state.joints[j];
+  if (j < state.ball_jacobians.size() && state.ball_jacobians[j].valid && cs.size() == 3) {
+    const BallJacobian& b = state.ball_jacobians[j];
+    if (b.angles[0] == cs[0].angle && b.angles[1] == cs[1].angle && b.angles[2] == cs[2].angle)
+      return b.J;
+  }
+  std::vector<double> q(cs.size());
+  for (size_t i = 0; i < q.size(); ++i) q[i] = cs[i].angle;
+  return coordinate_jacobian(joint, q);
+}
+
 std::vector<double> coordinate_rates(const Joint& joint, const std::vector<double>& q,
                                      const Eigen::Vector3d& w_rel_P) {
-  const CoordinateJacobian J = coordinate_jacobian(joint, q);
+  return coordinate_rates(coordinate_jacobian(joint, q), w_rel_P);
+}
+
+std::vector<double> coordinate_rates(const CoordinateJacobian& J, const Eigen::Vector3d& w_rel_P) {
   const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1> qd =
       J.colPivHouseholderQr().solve(w_rel_P);
   return std::vector<double>(qd.data(), qd.data() + qd.size());

@@ -212,6 +212,32 @@ void MultibodyInertia::half_response(const double* jac, double* y) const {
   }
 }
 
+void MultibodyInertia::half_response(const double* jac, double* y, int link) const {
+  const int n = static_cast<int>(parent_dof_.size());
+  rhs_.resize(n);
+  if (base_dofs_ == 6) {  // as half_response above
+    const Eigen::Vector3d t(jac[0], jac[1], jac[2]), f(jac[3], jac[4], jac[5]);
+    rhs_.head<3>() = t + com_[0].cross(f);
+    rhs_.segment<3>(3) = f;
+  }
+  // The body's dofs from the root out (Bullet numbers a link after its parent, so in
+  // increasing order, as half_response's loop meets them).
+  way_.clear();
+  for (int k = last_dof_[static_cast<size_t>(link + 1)]; k >= 0;
+       k = parent_dof_[static_cast<size_t>(k)])
+    way_.push_back(k);
+  for (int m = 0; m < n; ++m) y[m] = 0;
+  const int* begin = chain_begin_.data();
+  const int* dof = chain_dof_.data();
+  const double* x = chain_x_.data();
+  for (size_t w = way_.size(); w-- > 0;) {
+    const int k = way_[w];
+    const double r = k < base_dofs_ ? rhs_[k] : jac[6 + k - base_dofs_];
+    if (r == 0) continue;
+    for (int t = begin[k]; t < begin[k + 1]; ++t) y[dof[t]] += x[t] * r;
+  }
+}
+
 void MultibodyInertia::response_from_half(const double* y, double* out) const {
   const int n = static_cast<int>(parent_dof_.size());
   const int joints = n - base_dofs_;

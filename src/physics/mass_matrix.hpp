@@ -34,6 +34,10 @@ class MultibodyInertia {
   /// The first half of response(): y = L^-T T^-T j, with M = T^T L^T L T (T the base's change
   /// of coordinates), so that j_a^T M^-1 j_b = y_a . y_b. `y` has dofs() entries.
   void half_response(const double* jac, double* y) const;
+  /// The same for a Jacobian that is zero off body `link`'s way to the root (-1: the base), as
+  /// a contact's on that body is: only those dofs are visited, in the same order, so the
+  /// numbers are the same.
+  void half_response(const double* jac, double* y, int link) const;
   /// The second half: M^-1 j = T^-1 L^-1 y, in Bullet's coordinates as response() gives it.
   void response_from_half(const double* y, double* out) const;
   /// A contact row's Jacobian, what btMultiBody::fillContactJacobianMultiDof gives, from the
@@ -78,6 +82,7 @@ class MultibodyInertia {
   Eigen::MatrixXd m_;
   Eigen::MatrixXd l_inverse_;          ///< L^-1 (lower triangular, the same pattern as L)
   mutable Eigen::VectorXd rhs_, mid_;  ///< response()'s scratch, sized once
+  mutable std::vector<int> way_;       ///< half_response()'s scratch: a body's dofs to the root
   /// L^-1 row by row along each dof's way to the root, for response(): dof k's entries are
   /// [chain_begin_[k], chain_begin_[k + 1]), k first, then each dof before it to the root,
   /// with chain_x_ = L^-1 (k, m) and chain_dof_ = m (the order parent_dof_ walks).

@@ -185,9 +185,7 @@ void PhysicsWorld::apply(const BodyCommands& commands, const BodyState& state) {
       case JointMap::Kind::spherical: {
         // Generalized forces Q on the coordinates -> a torque pair: Q = J^T tau_P.
         const Joint& joint = model_.joints[j];
-        std::vector<double> q(3);
-        for (size_t i = 0; i < 3; ++i) q[i] = state.joints[j][i].angle;
-        const Eigen::Matrix3d J = coordinate_jacobian(joint, q);
+        const Eigen::Matrix3d J = state_coordinate_jacobian(state, joint, j);
         if (std::fabs(J.determinant()) < 1e-9) break;
         const Eigen::Vector3d Q(tau[0], tau[1], tau[2]);
         const int p =
@@ -391,9 +389,7 @@ void PhysicsWorld::mobility_from_blocks(const BodyState& state, bool valid,
       // child frame: qdot = J^-1 R_PC w_C. A unit Q_i is the torque R_PC^T J^-T e_i on them,
       // so qddot_i = e_i^T J^-1 R_PC B R_PC^T J^-T e_i with B the dofs' block of M^-1.
       const Joint& joint = model_.joints[j];
-      std::vector<double> q(3);
-      for (size_t i = 0; i < 3; ++i) q[i] = state.joints[j][i].angle;
-      const Eigen::Matrix3d J = coordinate_jacobian(joint, q);
+      const Eigen::Matrix3d J = state_coordinate_jacobian(state, joint, j);
       if (std::fabs(J.determinant()) < 1e-9) continue;
       const int p =
           joint.parent_index >= 0 ? joint.parent_index : model_.segment_index(joint.parent);

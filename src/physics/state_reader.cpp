@@ -108,6 +108,7 @@ void PhysicsWorld::read_state(double h, BodyState& state) const {
   }
 
   // Joint coordinates.
+  state.ball_jacobians.resize(model_.joints.size());
   for (size_t j = 0; j < model_.joints.size(); ++j) {
     const Joint& joint = model_.joints[j];
     const JointMap& jm = impl.joints[j];
@@ -137,8 +138,12 @@ void PhysicsWorld::read_state(double h, BodyState& state) const {
         const SegmentState& C = state.segments[static_cast<size_t>(c)];
         const Eigen::Matrix3d R_PC = P.pose.R_WB.transpose() * C.pose.R_WB;
         const std::vector<double> q = ball_angles(joint, R_PC);
+        BallJacobian& bj = state.ball_jacobians[j];
+        bj.J = coordinate_jacobian(joint, q);
+        bj.angles = {q[0], q[1], q[2]};
+        bj.valid = true;
         const std::vector<double> qd =
-            coordinate_rates(joint, q, P.pose.R_WB.transpose() * (C.w_W - P.w_W));
+            coordinate_rates(CoordinateJacobian(bj.J), P.pose.R_WB.transpose() * (C.w_W - P.w_W));
         for (size_t i = 0; i < 3; ++i) {
           cs[i].angle = q[i];
           cs[i].rate = qd[i];

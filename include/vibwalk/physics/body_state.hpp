@@ -52,6 +52,16 @@ struct PlatformState {
 
 enum FootSide { kLeft = 0, kRight = 1 };
 
+/// A ball joint's coordinate Jacobian (coordinate_jacobian in joint_angles.hpp) and the
+/// angles [rad] it was made at: read_state keeps the one it made, so that the step's other
+/// users (the generalized forces, the actuator torques, the coordinate mobility) need not
+/// make it again. state_coordinate_jacobian() hands it out while the angles still match.
+struct BallJacobian {
+  bool valid = false;
+  std::array<double, 3> angles{};
+  Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
+};
+
 struct BodyState {
   double time = 0;                     ///< [s]
   std::vector<SegmentState> segments;  ///< indexed like Model::segments
@@ -69,6 +79,9 @@ struct BodyState {
   /// [0] the lateral force along world Z [N], [1] the torque about world X (roll) and [2]
   /// about world Y (yaw) [N m]; zero without the hold.
   Eigen::Vector3d sagittal_hold = Eigen::Vector3d::Zero();
+  /// Indexed like Model::joints: each ball joint's coordinate Jacobian as read_state made
+  /// it (the others' invalid; empty until read_state runs).
+  std::vector<BallJacobian> ball_jacobians;
 
   /// Sized for the model, everything zero.
   static BodyState zeros(const Model& model);

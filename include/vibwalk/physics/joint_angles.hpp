@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "vibwalk/model/model.hpp"
+#include "vibwalk/physics/body_state.hpp"
 
 namespace vibwalk {
 
@@ -23,9 +24,16 @@ using CoordinateJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 3>;
 /// joint's coordinates at angles q: column i is axis i rotated by the coordinates before it.
 CoordinateJacobian coordinate_jacobian(const Joint& joint, const std::vector<double>& q);
 
+/// coordinate_jacobian(joint, the angles of joint j in `state`): for a ball joint the one
+/// read_state kept in state.ball_jacobians while its angles are still the state's (the same
+/// numbers, made once a step), otherwise made here.
+CoordinateJacobian state_coordinate_jacobian(const BodyState& state, const Joint& joint, size_t j);
+
 /// Coordinate rates from the relative angular velocity (least squares; exact when J is
 /// square and regular).
 std::vector<double> coordinate_rates(const Joint& joint, const std::vector<double>& q,
                                      const Eigen::Vector3d& w_rel_P);
+/// The same from the joint's coordinate Jacobian J at q.
+std::vector<double> coordinate_rates(const CoordinateJacobian& J, const Eigen::Vector3d& w_rel_P);
 
 }  // namespace vibwalk
