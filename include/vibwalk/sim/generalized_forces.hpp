@@ -20,9 +20,14 @@ class JointSubtrees {
   bool moves_with(int joint, int segment) const {
     return inside_[static_cast<size_t>(joint)][static_cast<size_t>(segment)];
   }
+  /// Each segment's parent segment (-1: the root).
+  const std::vector<int>& parents() const { return parent_; }
+  /// The segments, every one before its parent (to sum over subtrees in one pass).
+  const std::vector<int>& leaves_first() const { return leaves_first_; }
 
  private:
   std::vector<std::vector<bool>> inside_;
+  std::vector<int> parent_, leaves_first_;
 };
 
 /// Per joint, per coordinate [N m] (locked joints: zeros).
