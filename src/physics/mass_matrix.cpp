@@ -98,60 +98,82 @@ bool MultibodyInertia::factor(const btMultiBody& mb) {
   }
   const auto up = [&](int k) { return parent_dof_[static_cast<size_t>(k)]; };
 
-  // Composite-rigid-body algorithm: M_ij = S_i^T I^C_b S_j for dof i on dof j's way to the
-  // root, b the body of j (the other entries are 0 and are never read).
-  const Eigen::Index en = static_cast<Eigen::Index>(n);
-  m_.resize(en, en);
-  for (size_t j = 0; j < n; ++j) {
-    const Vec6 f = composite_[static_cast<size_t>(dof_body_[j])] * axis_[j];
-    const int jj = static_cast<int>(j);
-    for (int i = jj; i >= 0; i = up(i)) m_(jj, i) = axis_[static_cast<size_t>(i)].dot(f);
-  }
-  // M = L^T L in place, from the last dof back (no fill-in: L has M's pattern).
-  for (int k = static_cast<int>(n) - 1; k >= 0; --k) {
-    if (!(m_(k, k) > 0)) return false;
-    const double lkk = std::sqrt(m_(k, k));
-    m_(k, k) = lkk;
-    for (int i = up(k); i >= 0; i = up(i)) m_(k, i) /= lkk;
-    for (int i = up(k); i >= 0; i = up(i))
-      for (int j = i; j >= 0; j = up(j)) m_(i, j) -= m_(k, i) * m_(k, j);
-  }
-  // X = L^-1, row by row from the root: L_kk X_kj = delta_kj - sum over m on k's way to
-  // the root of L_km X_mj; X_mj is nonzero only for j on m's way. Each row is also kept
-  // packed along k's way to the root, in that order (response() walks it).
-  l_inverse_.resize(en, en);
+  // Each dof's way to the root, packed: dof k's entries are [chain_begin_[k],
+  // chain_begin_[k + 1]), k first, then each dof before it to the root (chain_dof_). The way
+  // of a dof m on k's way is the rest of k's way from m on, so a row of M, L or L^-1 packed
+  // this way reads another's entries as one contiguous run.
   chain_begin_.resize(n + 1);
   chain_dof_.resize(0);
-  chain_x_.resize(0);
   for (int k = 0; k < static_cast<int>(n); ++k) {
     chain_begin_[static_cast<size_t>(k)] = static_cast<int>(chain_dof_.size());
-    const double lkk = m_(k, k);
-    l_inverse_(k, k) = 1.0 / lkk;
-    chain_dof_.push_back(k);
-    chain_x_.push_back(l_inverse_(k, k));
-    for (int j = up(k); j >= 0; j = up(j)) {
-      double sum = 0;
-      for (int mm = up(k); mm >= j; mm = up(mm)) sum += m_(k, mm) * l_inverse_(mm, j);
-      l_inverse_(k, j) = -sum / lkk;
-      chain_dof_.push_back(j);
-      chain_x_.push_back(l_inverse_(k, j));
-    }
+    for (int j = k; j >= 0; j = up(j)) chain_dof_.push_back(j);
   }
   chain_begin_[n] = static_cast<int>(chain_dof_.size());
+  const int* begin = chain_begin_.data();
+
+  // Composite-rigid-body algorithm: M_kj = S_k^T I^C_b S_j for dof j on dof k's way to the
+  // root, b the body of k (the other entries are 0), packed as above.
+  lower_.resize(chain_dof_.size());
+  for (size_t k = 0; k < n; ++k) {
+    const Vec6 f = composite_[static_cast<size_t>(dof_body_[k])] * axis_[k];
+    for (int t = begin[k]; t < begin[k + 1]; ++t)
+      lower_[static_cast<size_t>(t)] =
+          axis_[static_cast<size_t>(chain_dof_[static_cast<size_t>(t)])].dot(f);
+  }
+  // M = L^T L in place, from the last dof back (no fill-in: L has M's pattern). Row k
+  // scaled by its diagonal's root, then each dof i on k's way loses L_ki L_kj on its own
+  // way j: row i's run is row k's from i on.
+  double* l = lower_.data();
+  for (int k = static_cast<int>(n) - 1; k >= 0; --k) {
+    double* row = l + begin[k];
+    const int d = begin[k + 1] - begin[k];
+    if (!(row[0] > 0)) return false;
+    const double lkk = std::sqrt(row[0]);
+    row[0] = lkk;
+    for (int a = 1; a < d; ++a) row[a] /= lkk;
+    for (int a = 1; a < d; ++a) {
+      double* row_i = l + begin[chain_dof_[static_cast<size_t>(begin[k] + a)]];
+      const double lki = row[a];
+      for (int b = a; b < d; ++b) row_i[b - a] -= lki * row[b];
+    }
+  }
+  // X = L^-1, row by row from the root: L_kk X_kj = delta_kj - sum over m on k's way to
+  // the root of L_km X_mj, the m from k's parent dof down to j; X_mj is nonzero only for j
+  // on m's way. Each X_kj sums its terms in that order, one m at a time over all the j.
+  chain_x_.resize(chain_dof_.size());
+  double* x = chain_x_.data();
+  for (int k = 0; k < static_cast<int>(n); ++k) {
+    const double* row = l + begin[k];
+    double* out = x + begin[k];
+    const int d = begin[k + 1] - begin[k];
+    for (int b = 0; b < d; ++b) out[b] = 0;
+    for (int a = 1; a < d; ++a) {
+      const double lkm = row[a];
+      const double* row_m = x + begin[chain_dof_[static_cast<size_t>(begin[k] + a)]];
+      for (int b = a; b < d; ++b) out[b] += lkm * row_m[b - a];
+    }
+    const double lkk = row[0];
+    out[0] = 1.0 / lkk;
+    for (int b = 1; b < d; ++b) out[b] = -out[b] / lkk;
+  }
   return true;
 }
 
 Eigen::Matrix3d MultibodyInertia::inverse_block(int offset, int count) const {
   // M^-1 = L^-1 L^-T, so its (a, b) entry is row a of L^-1 dotted with row b: over the dofs
-  // on the way to the root of both (the dofs of one link share that way).
+  // on the way to the root of both (the dofs of one link share that way: b's way is a's
+  // from its (a - b)-th entry on).
   const int k = base_dofs_ + offset;
+  const double* x = chain_x_.data();
   Eigen::Matrix3d out = Eigen::Matrix3d::Zero();
   for (int a = 0; a < count; ++a)
     for (int b = 0; b <= a; ++b) {
-      const int ra = k + a, rb = k + b;
+      const double* row_a = x + chain_begin_[static_cast<size_t>(k + a)] + (a - b);
+      const double* row_b = x + chain_begin_[static_cast<size_t>(k + b)];
+      const int d =
+          chain_begin_[static_cast<size_t>(k + b + 1)] - chain_begin_[static_cast<size_t>(k + b)];
       double sum = 0;
-      for (int j = rb; j >= 0; j = parent_dof_[static_cast<size_t>(j)])
-        sum += l_inverse_(ra, j) * l_inverse_(rb, j);
+      for (int t = 0; t < d; ++t) sum += row_a[t] * row_b[t];
       out(a, b) = out(b, a) = sum;
     }
   return out;

@@ -78,14 +78,13 @@ class MultibodyInertia {
   std::vector<int> parent_dof_;
   std::vector<int> last_dof_;  ///< per body: its last dof, or its nearest ancestor's (-1: none)
   int base_dofs_ = 0;
-  /// M, then L in place: only entries (i, j) with j on i's way to the root are used.
-  Eigen::MatrixXd m_;
-  Eigen::MatrixXd l_inverse_;          ///< L^-1 (lower triangular, the same pattern as L)
+  /// M's rows, then L's in place, packed along each dof's way to the root (chain_begin_).
+  std::vector<double> lower_;
   mutable Eigen::VectorXd rhs_, mid_;  ///< response()'s scratch, sized once
   mutable std::vector<int> way_;       ///< half_response()'s scratch: a body's dofs to the root
-  /// L^-1 row by row along each dof's way to the root, for response(): dof k's entries are
-  /// [chain_begin_[k], chain_begin_[k + 1]), k first, then each dof before it to the root,
-  /// with chain_x_ = L^-1 (k, m) and chain_dof_ = m (the order parent_dof_ walks).
+  /// Each dof's way to the root: dof k's entries are [chain_begin_[k], chain_begin_[k + 1]),
+  /// k first, then each dof before it to the root (chain_dof_, the order parent_dof_ walks);
+  /// chain_x_ holds L^-1 (k, m) in that layout.
   std::vector<int> chain_begin_, chain_dof_;
   std::vector<double> chain_x_;
 };
