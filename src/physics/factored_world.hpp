@@ -24,6 +24,13 @@ class FactoredDynamicsWorld : public btMultiBodyDynamicsWorld {
     caches_ = caches;
   }
   void solveExternalForces(btContactSolverInfo& info) override;
+  /// Bullet's prediction of the rigid bodies' motion only. Bullet also predicts each
+  /// multibody's next pose for its colliders' interpolation transforms, which only rigid
+  /// bodies' continuous collision detection and motion states read: none of vibwalk's
+  /// bodies (the same channels, byte for byte; docs/performance.md "An eleventh change").
+  void predictUnconstraintMotion(btScalar timeStep) override {
+    btDiscreteDynamicsWorld::predictUnconstraintMotion(timeStep);
+  }
 
  private:
   const MultibodyInertia* inertia_ = nullptr;
