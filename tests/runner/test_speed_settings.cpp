@@ -1,7 +1,8 @@
 // The speed keys (docs/performance.md): simulation.solver_iterations,
 // simulation.solver_residual_threshold and simulation.mobility_interval reach the
 // simulation, bad values are refused with their message, and the speed setting
-// simulation.mobility_interval=4 keeps one study case's measures (models/scenarios/
+// simulation.mobility_interval=4 and the default simulation.factored_dynamics (against
+// false) keep one study case's measures (models/scenarios/
 // standing.xml at 5 mm, 2 Hz, the case nearest the default scenario) within the study's
 // tolerance of the default settings: 1% relative (above the floors of
 // scripts/perf/compare_measures.py), phases 1 deg.
@@ -86,10 +87,13 @@ TEST(SpeedSettings, BadValuesAreRefused) {
             "--set: error: key 'simulation.solver_residual_threshold': must be >= 0, got -1\n");
 }
 
-TEST(SpeedSettings, MobilityIntervalKeepsTheCaseMeasures) {
-  const nlohmann::json a = measures_of(study_case(test::temp_dir("speed_ref"), {}));
-  const nlohmann::json b =
-      measures_of(study_case(test::temp_dir("speed_fast"), {"simulation.mobility_interval=4"}));
+namespace {
+/// The study case's measures with `a_sets` and with `b_sets` agree within the study's
+/// tolerance (1% above the floors, phases 1 deg), and are not the same run.
+void expect_case_measures_kept(const std::string& name, const std::vector<std::string>& a_sets,
+                               const std::vector<std::string>& b_sets) {
+  const nlohmann::json a = measures_of(study_case(test::temp_dir(name + "_a"), a_sets));
+  const nlohmann::json b = measures_of(study_case(test::temp_dir(name + "_b"), b_sets));
   const nlohmann::json& sa = a.at("segments").at(0);
   const nlohmann::json& sb = b.at("segments").at(0);
   ASSERT_EQ(sa.at("name"), "sacrum");
@@ -110,4 +114,15 @@ TEST(SpeedSettings, MobilityIntervalKeepsTheCaseMeasures) {
             1.0);
   // and it is a different run (the setting is not ignored): some digit moved
   EXPECT_NE(double(sa["z_relative"]["std"]), double(sb["z_relative"]["std"]));
+}
+}  // namespace
+
+TEST(SpeedSettings, MobilityIntervalKeepsTheCaseMeasures) {
+  expect_case_measures_kept("speed_mobility", {}, {"simulation.mobility_interval=4"});
+}
+
+TEST(SpeedSettings, FactoredDynamicsKeepTheCaseMeasures) {
+  // The default's forward dynamics from the factor against Bullet's articulated-body pass
+  // (docs/performance.md "An eleventh change").
+  expect_case_measures_kept("speed_dynamics", {"simulation.factored_dynamics=false"}, {});
 }
