@@ -2,6 +2,9 @@
 // model < scenario < --set; unknown keys name the nearest key.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "scenario_files.hpp"
 #include "vibwalk/setup/parameters.hpp"
 #include "vibwalk/setup/run_setup.hpp"
@@ -96,22 +99,18 @@ TEST(Parameters, SolverPathKeysReachTheSimulationOptions) {
   // The speed changes' keys (docs/performance.md): on by default, each one off on its own,
   // and a word that is not a boolean refused with the key's name.
   const std::string s = write_scenario("solverkeys", "duration=\"1\"", "");
-  const RunSetup on = prepare(s, {});
-  EXPECT_TRUE(on.options.row_space);
-  EXPECT_TRUE(on.options.factored_contacts);
-  EXPECT_TRUE(on.options.factored_limits);
-  EXPECT_TRUE(on.options.factored_dynamics);
-  const RunSetup off = prepare(s, {"simulation.row_space=false"});
-  EXPECT_FALSE(off.options.row_space);
-  EXPECT_TRUE(off.options.factored_contacts);
-  EXPECT_TRUE(off.options.factored_limits);
-  const RunSetup limits = prepare(s, {"simulation.factored_limits=false"});
-  EXPECT_TRUE(limits.options.row_space);
-  EXPECT_FALSE(limits.options.factored_limits);
-  const RunSetup dynamics = prepare(s, {"simulation.factored_dynamics=false"});
-  EXPECT_FALSE(dynamics.options.factored_dynamics);
-  EXPECT_TRUE(dynamics.options.row_space);
-  EXPECT_TRUE(dynamics.options.factored_limits);
+  const std::vector<std::string> keys = {"row_space", "factored_contacts", "factored_limits",
+                                         "factored_dynamics"};
+  auto flags = [](const RunSetup& r) {
+    return std::vector<bool>{r.options.row_space, r.options.factored_contacts,
+                             r.options.factored_limits, r.options.factored_dynamics};
+  };
+  EXPECT_EQ(flags(prepare(s, {})), std::vector<bool>(keys.size(), true));
+  for (size_t k = 0; k < keys.size(); ++k) {
+    std::vector<bool> expected(keys.size(), true);
+    expected[k] = false;
+    EXPECT_EQ(flags(prepare(s, {"simulation." + keys[k] + "=false"})), expected) << keys[k];
+  }
   EXPECT_EQ(prepare_error(s, {"simulation.row_space=maybe"}),
             "--set: error: key 'simulation.row_space': must be true or false, got 'maybe'\n");
   EXPECT_EQ(prepare_error(s, {"simulation.factored_dynamics=on"}),
