@@ -11,11 +11,11 @@ void FactoredDynamicsWorld::solveExternalForces(btContactSolverInfo& info) {
     for (int i = 0; !collider && i < body_->getNumLinks(); ++i)
       collider = body_->getLink(i).m_collider;
   }
-  // Bullet's own articulated-body pass needs no factor, damping (the factor's dynamics have
-  // none) or a gyroscopic term left out (the factor's have it).
-  const bool own = inertia_ && collider && body_->getLinearDamping() == 0 &&
-                   body_->getAngularDamping() == 0 && body_->getUseGyroTerm();
-  if (!own) {
+  // The factor's dynamics need a factor, a collider to put to sleep, no damping (they have
+  // none) and the gyroscopic term on (they have it); otherwise Bullet's pass runs.
+  const bool factored = inertia_ && collider && body_->getLinearDamping() == 0 &&
+                        body_->getAngularDamping() == 0 && body_->getUseGyroTerm();
+  if (!factored) {
     btMultiBodyDynamicsWorld::solveExternalForces(info);
     return;
   }
